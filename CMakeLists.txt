@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(mechsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # models are linked into plugin shared libraries
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MECHSIM_WERROR "Treat warnings in project code as errors" OFF)
+option(MECHSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(MECHSIM_BUILD_TESTS "Build the test suites" ON)
+option(MECHSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings for project targets only (dependencies are found as SYSTEM includes).
+add_library(mechsim_warnings INTERFACE)
+target_compile_options(mechsim_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${MECHSIM_WERROR}>:-Werror>)
+if(MECHSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Plugins land in one folder so the host finds them without configuration.
+set(MECHSIM_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+include(cmake/MechsimPlugin.cmake)
+
+add_subdirectory(interfaces)
+add_subdirectory(models)
+add_subdirectory(plugins)
+add_subdirectory(host)
+if(MECHSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

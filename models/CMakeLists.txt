@@ -1,0 +1,6 @@
+add_subdirectory(core)
+foreach(mechanism rus6 rrrur3 humanoid)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${mechanism}/CMakeLists.txt)
+    add_subdirectory(${mechanism})
+  endif()
+endforeach()

@@ -1,0 +1,80 @@
+#pragma once
+// The stabilized index-2 (Gear–Gupta–Leimkuhler) form of a constrained mechanical system, ready for
+// DaeIntegrator:
+//
+//   y = (q, v, λ, μ),  sizes nq, nv, nc, nc
+//   F_q = q̇ − G(q) v + Φ_q(q)ᵀ μ           (μ keeps q on Φ = 0; it is zero on the exact solution)
+//   F_v = M(q) v̇ + h(q, v) − B u − J(q)ᵀ λ   (J = Φ_q G: constraint Jacobian w.r.t. v)
+//   F_λ = Φ(q)
+//   F_μ = J(q) v
+//
+// q and v are differential, λ and μ algebraic. A mechanism implements ConstrainedSystem; GglDae
+// turns it into the residual, the differential-id vector and consistent initial values.
+#include <Eigen/Core>
+
+#include "mechsim/core/dae_integrator.hpp"
+
+namespace mechsim::core {
+
+class ConstrainedSystem {
+ public:
+  virtual ~ConstrainedSystem() = default;
+  virtual int positionSize() const = 0;    // nq
+  virtual int velocitySize() const = 0;    // nv
+  virtual int constraintSize() const = 0;  // nc
+  virtual int inputSize() const = 0;       // nu
+
+  // q̇ = G(q) v (G = I when q and v are the same coordinates).
+  virtual void positionRate(ConstVectorRef q, ConstVectorRef v, VectorRef qdot) const = 0;
+  // Φ(q) (nc).
+  virtual void constraints(ConstVectorRef q, VectorRef phi) const = 0;
+  // Φ_q = ∂Φ/∂q (nc × nq) and J = Φ_q G (nc × nv).
+  virtual void constraintJacobians(ConstVectorRef q, Eigen::MatrixXd& phiQ, Eigen::MatrixXd& J) const = 0;
+  // r = M(q) v̇ + h(q, v) − B u (nv): the equations of motion without the constraint forces, so an
+  // implementation may use a recursive inverse-dynamics pass instead of forming M.
+  virtual void motionResidual(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef vdot,
+                              ConstVectorRef u, VectorRef r) const = 0;
+  // M(q) (nv × nv), used for consistent accelerations. The default evaluates motionResidual nv + 1
+  // times (exact, since motionResidual is linear in v̇).
+  virtual void massMatrix(ConstVectorRef q, Eigen::MatrixXd& M) const;
+  // J̇(q, v) v (nc), the velocity-product term of the acceleration constraint J v̇ + J̇ v = 0. The
+  // default takes a central difference of J along q̇ = G v (error ~1e-10 relative); override it with
+  // the analytic term where that matters.
+  virtual void jacobianRateTimesVelocity(ConstVectorRef q, ConstVectorRef v, VectorRef jdotV) const;
+  // Kinetic + potential energy.
+  virtual double energy(ConstVectorRef q, ConstVectorRef v) const = 0;
+};
+
+class GglDae {
+ public:
+  explicit GglDae(const ConstrainedSystem& system);
+
+  int size() const noexcept { return nq_ + nv_ + 2 * nc_; }
+  Eigen::VectorXd differentialIds() const;
+  // F(t, y, y') with inputs u held.
+  void residual(double t, ConstVectorRef y, ConstVectorRef yp, ConstVectorRef u, VectorRef r) const;
+
+  // Given (q, v) that satisfy Φ = 0 and J v = 0, solves [M −Jᵀ; J 0] (v̇, λ) = (B u − h, −J̇ v) and
+  // returns y = (q, v, λ, 0), y' = (G v, v̇, 0, 0). J̇ v is found by differentiating J v along v.
+  void consistentValues(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u, Eigen::VectorXd& y,
+                        Eigen::VectorXd& yp) const;
+  // Accelerations and multipliers at (q, v) under u, from the same saddle-point system.
+  void accelerations(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u, Eigen::VectorXd& vdot,
+                     Eigen::VectorXd& lambda) const;
+
+  // Max-norm of Φ(q) and J(q) v.
+  double constraintResidual(ConstVectorRef y) const;
+  double energy(ConstVectorRef y) const;
+
+  Eigen::Map<const Eigen::VectorXd> q(const Eigen::VectorXd& y) const { return {y.data(), nq_}; }
+  Eigen::Map<const Eigen::VectorXd> v(const Eigen::VectorXd& y) const { return {y.data() + nq_, nv_}; }
+  Eigen::Map<const Eigen::VectorXd> lambda(const Eigen::VectorXd& y) const {
+    return {y.data() + nq_ + nv_, nc_};
+  }
+
+ private:
+  const ConstrainedSystem& system_;
+  int nq_, nv_, nc_;
+};
+
+}  // namespace mechsim::core

@@ -1,0 +1,204 @@
+#include "mechsim/core/dae_integrator.hpp"
+
+#include <ida/ida.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <sstream>
+
+namespace mechsim::core {
+
+namespace {
+
+using Map = Eigen::Map<Eigen::VectorXd>;
+using ConstMap = Eigen::Map<const Eigen::VectorXd>;
+
+Map view(N_Vector v) { return Map(N_VGetArrayPointer(v), N_VGetLength(v)); }
+
+}  // namespace
+
+struct DaeIntegrator::Impl {
+  SUNContext context = nullptr;
+  void* ida = nullptr;
+  N_Vector y = nullptr, yp = nullptr, ids = nullptr, atol = nullptr;
+  SUNMatrix matrix = nullptr;
+  SUNLinearSolver linearSolver = nullptr;
+  DaeResidualFunction residual;
+  DaeJacobianFunction jacobian;
+  Eigen::MatrixXd jacobianScratch;
+  std::string callbackError;  // an exception message raised inside a callback
+  std::string idaMessage;     // the last message IDA reported
+
+  ~Impl() {
+    if (ida) IDAFree(&ida);
+    if (linearSolver) SUNLinSolFree(linearSolver);
+    if (matrix) SUNMatDestroy(matrix);
+    for (N_Vector v : {y, yp, ids, atol})
+      if (v) N_VDestroy(v);
+    if (context) SUNContext_Free(&context);
+  }
+
+  static int residualCallback(realtype t, N_Vector y, N_Vector yp, N_Vector r, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    Map rr = view(r);
+    try {
+      self->residual(t, view(y), view(yp), rr);
+      return rr.allFinite() ? 0 : 1;  // a non-finite residual is retried with a smaller step
+    } catch (const RecoverableResidualError&) {
+      return 1;
+    } catch (const std::exception& e) {
+      self->callbackError = e.what();
+      return -1;
+    }
+  }
+
+  static int jacobianCallback(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix J,
+                              void* data, N_Vector, N_Vector, N_Vector) {
+    auto* self = static_cast<Impl*>(data);
+    try {
+      self->jacobian(t, cj, view(y), view(yp), self->jacobianScratch);
+      const auto n = self->jacobianScratch.rows();
+      // SUNDIALS dense matrices are column-major with leading dimension = rows, as Eigen's.
+      Eigen::Map<Eigen::MatrixXd>(SUNDenseMatrix_Data(J), n, n) = self->jacobianScratch;
+      return self->jacobianScratch.allFinite() ? 0 : 1;
+    } catch (const RecoverableResidualError&) {
+      return 1;
+    } catch (const std::exception& e) {
+      self->callbackError = e.what();
+      return -1;
+    }
+  }
+
+  static void errorHandler(int, const char* module, const char* function, char* message, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    self->idaMessage = std::string(module) + "/" + function + ": " + message;
+  }
+
+  // Throws a DaeError for a failed IDA call.
+  void check(int flag, const char* call, double t) {
+    if (flag >= 0) return;
+    std::ostringstream os;
+    os.precision(10);
+    os << call << " failed at t = " << t << " s with " << IDAGetReturnFlagName(flag);
+    if (!callbackError.empty()) os << "; the model reported: " << callbackError;
+    else if (!idaMessage.empty()) os << " (" << idaMessage << ")";
+    callbackError.clear();
+    idaMessage.clear();
+    throw DaeError(os.str(), t);
+  }
+};
+
+DaeIntegrator::DaeIntegrator(int size, DaeResidualFunction residual, Eigen::VectorXd differentialIds,
+                             DaeOptions options, DaeJacobianFunction jacobian)
+    : impl_(std::make_unique<Impl>()), n_(size), y_(Eigen::VectorXd::Zero(size)), yp_(y_) {
+  if (size <= 0) throw InvalidInputError("DaeIntegrator: size must be > 0");
+  if (differentialIds.size() != size)
+    throw InvalidInputError("DaeIntegrator: differentialIds has the wrong size");
+  if (options.absoluteTolerances.size() != 0 && options.absoluteTolerances.size() != size)
+    throw InvalidInputError("DaeIntegrator: absoluteTolerances has the wrong size");
+  Impl& m = *impl_;
+  m.residual = std::move(residual);
+  m.jacobian = std::move(jacobian);
+  m.jacobianScratch.resize(size, size);
+
+  if (SUNContext_Create(nullptr, &m.context) != 0) throw DaeError("SUNContext_Create failed", 0.0);
+  m.y = N_VNew_Serial(size, m.context);
+  m.yp = N_VNew_Serial(size, m.context);
+  m.ids = N_VNew_Serial(size, m.context);
+  view(m.y).setZero();
+  view(m.yp).setZero();
+  view(m.ids) = differentialIds;
+
+  m.ida = IDACreate(m.context);
+  if (!m.ida) throw DaeError("IDACreate failed", 0.0);
+  IDASetErrHandlerFn(m.ida, &Impl::errorHandler, &m);  // keep IDA's messages for our errors
+  m.check(IDAInit(m.ida, &Impl::residualCallback, 0.0, m.y, m.yp), "IDAInit", 0.0);
+  m.check(IDASetUserData(m.ida, &m), "IDASetUserData", 0.0);
+  if (options.absoluteTolerances.size() == size) {
+    m.atol = N_VNew_Serial(size, m.context);
+    view(m.atol) = options.absoluteTolerances;
+    m.check(IDASVtolerances(m.ida, options.relativeTolerance, m.atol), "IDASVtolerances", 0.0);
+  } else {
+    m.check(IDASStolerances(m.ida, options.relativeTolerance, options.absoluteTolerance),
+            "IDASStolerances", 0.0);
+  }
+  m.check(IDASetId(m.ida, m.ids), "IDASetId", 0.0);  // which components are differential
+  m.check(IDASetSuppressAlg(m.ida, options.suppressAlgebraicErrorControl ? SUNTRUE : SUNFALSE),
+          "IDASetSuppressAlg", 0.0);
+  m.matrix = SUNDenseMatrix(size, size, m.context);                  // dense Newton matrix
+  m.linearSolver = SUNLinSol_Dense(m.y, m.matrix, m.context);         // LU with partial pivoting
+  m.check(IDASetLinearSolver(m.ida, m.linearSolver, m.matrix), "IDASetLinearSolver", 0.0);
+  if (m.jacobian) m.check(IDASetJacFn(m.ida, &Impl::jacobianCallback), "IDASetJacFn", 0.0);
+  m.check(IDASetMaxNumSteps(m.ida, options.maxStepsPerCall), "IDASetMaxNumSteps", 0.0);
+  m.check(IDASetMaxOrd(m.ida, options.maxOrder), "IDASetMaxOrd", 0.0);
+  if (options.maxStepSize > 0.0) m.check(IDASetMaxStep(m.ida, options.maxStepSize), "IDASetMaxStep", 0.0);
+  if (options.initialStepSize > 0.0)
+    m.check(IDASetInitStep(m.ida, options.initialStepSize), "IDASetInitStep", 0.0);
+}
+
+DaeIntegrator::~DaeIntegrator() = default;
+
+void DaeIntegrator::reinitialize(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp) {
+  if (y.size() != n_ || yp.size() != n_) throw InvalidInputError("DaeIntegrator::reinitialize: wrong size");
+  if (!y.allFinite() || !yp.allFinite())
+    throw InvalidInputError("DaeIntegrator::reinitialize: non-finite initial values");
+  Impl& m = *impl_;
+  view(m.y) = y;
+  view(m.yp) = yp;
+  m.check(IDAReInit(m.ida, t, m.y, m.yp), "IDAReInit", t);
+  t_ = t;
+  y_ = y;
+  yp_ = yp;
+}
+
+void DaeIntegrator::correctInitialValues(double firstOutputTime) {
+  Impl& m = *impl_;
+  m.check(IDACalcIC(m.ida, IDA_YA_YDP_INIT, firstOutputTime), "IDACalcIC", t_);
+  m.check(IDAGetConsistentIC(m.ida, m.y, m.yp), "IDAGetConsistentIC", t_);
+  y_ = view(m.y);
+  yp_ = view(m.yp);
+}
+
+void DaeIntegrator::advanceTo(double tout) {
+  if (!(tout > t_)) {
+    if (tout == t_) return;
+    std::ostringstream os;
+    os << "DaeIntegrator::advanceTo(" << tout << ") is behind the current time " << t_;
+    throw InvalidInputError(os.str());
+  }
+  Impl& m = *impl_;
+  m.check(IDASetStopTime(m.ida, tout), "IDASetStopTime", t_);  // never step past the communication point
+  realtype reached = t_;
+  const int flag = IDASolve(m.ida, tout, &reached, m.y, m.yp, IDA_NORMAL);
+  if (flag < 0) {
+    realtype tcur = reached;
+    IDAGetCurrentTime(m.ida, &tcur);
+    m.check(flag, "IDASolve", tcur);
+  }
+  t_ = tout;
+  y_ = view(m.y);
+  yp_ = view(m.yp);
+}
+
+DaeStatistics DaeIntegrator::statistics() const {
+  const Impl& m = *impl_;
+  DaeStatistics s;
+  long v = 0;
+  IDAGetNumSteps(m.ida, &v), s.steps = v;
+  IDAGetNumResEvals(m.ida, &v), s.residualEvaluations = v;
+  IDAGetNumJacEvals(m.ida, &v), s.jacobianEvaluations = v;
+  IDAGetNumErrTestFails(m.ida, &v), s.errorTestFailures = v;
+  IDAGetNumNonlinSolvIters(m.ida, &v), s.nonlinearIterations = v;
+  IDAGetNumNonlinSolvConvFails(m.ida, &v), s.nonlinearConvergenceFailures = v;
+  int order = 0;
+  IDAGetLastOrder(m.ida, &order);
+  s.lastOrder = order;
+  realtype h = 0;
+  IDAGetLastStep(m.ida, &h);
+  s.lastStepSize = h;
+  return s;
+}
+
+}  // namespace mechsim::core

@@ -1,0 +1,118 @@
+#include "mechsim/core/ggl_dae.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+
+namespace mechsim::core {
+
+void ConstrainedSystem::massMatrix(ConstVectorRef q, Eigen::MatrixXd& M) const {
+  const int nv = velocitySize();
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(nv), u = Eigen::VectorXd::Zero(inputSize());
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(nv), bias(nv), column(nv);
+  motionResidual(0.0, q, v, a, u, bias);  // gravity only
+  M.resize(nv, nv);
+  for (int j = 0; j < nv; ++j) {
+    a[j] = 1.0;
+    motionResidual(0.0, q, v, a, u, column);
+    M.col(j) = column - bias;
+    a[j] = 0.0;
+  }
+}
+
+void ConstrainedSystem::jacobianRateTimesVelocity(ConstVectorRef q, ConstVectorRef v, VectorRef jdotV) const {
+  const int nq = positionSize();
+  Eigen::VectorXd qdot(nq);
+  positionRate(q, v, qdot);
+  const double speed = qdot.norm();
+  jdotV.setZero();
+  if (speed == 0.0) return;
+  // ε scaled to the motion so that tiny and large speeds both keep the O(ε²) truncation small.
+  const double eps = 1e-5 / std::max(1.0, speed);
+  Eigen::MatrixXd phiQp, Jp, phiQm, Jm;
+  constraintJacobians(q + eps * qdot, phiQp, Jp);
+  constraintJacobians(q - eps * qdot, phiQm, Jm);
+  jdotV = (Jp - Jm) * v / (2.0 * eps);
+}
+
+GglDae::GglDae(const ConstrainedSystem& system)
+    : system_(system),
+      nq_(system.positionSize()),
+      nv_(system.velocitySize()),
+      nc_(system.constraintSize()) {}
+
+Eigen::VectorXd GglDae::differentialIds() const {
+  Eigen::VectorXd ids = Eigen::VectorXd::Zero(size());
+  ids.head(nq_ + nv_).setOnes();
+  return ids;
+}
+
+void GglDae::residual(double t, ConstVectorRef y, ConstVectorRef yp, ConstVectorRef u, VectorRef r) const {
+  const auto q = y.segment(0, nq_);
+  const auto v = y.segment(nq_, nv_);
+  const auto lambda = y.segment(nq_ + nv_, nc_);
+  const auto mu = y.segment(nq_ + nv_ + nc_, nc_);
+  Eigen::MatrixXd phiQ, J;
+  system_.constraintJacobians(q, phiQ, J);
+
+  auto rq = r.segment(0, nq_);
+  system_.positionRate(q, v, rq);
+  rq = yp.segment(0, nq_) - rq + phiQ.transpose() * mu;
+
+  auto rv = r.segment(nq_, nv_);
+  system_.motionResidual(t, q, v, yp.segment(nq_, nv_), u, rv);
+  rv -= J.transpose() * lambda;
+
+  system_.constraints(q, r.segment(nq_ + nv_, nc_));
+  r.segment(nq_ + nv_ + nc_, nc_) = J * v;
+}
+
+void GglDae::accelerations(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u,
+                           Eigen::VectorXd& vdot, Eigen::VectorXd& lambda) const {
+  Eigen::MatrixXd M, phiQ, J;
+  system_.massMatrix(q, M);
+  system_.constraintJacobians(q, phiQ, J);
+  Eigen::VectorXd rhs(nv_ + nc_), bias(nv_);
+  system_.motionResidual(t, q, v, Eigen::VectorXd::Zero(nv_), u, bias);  // h − B u
+
+  Eigen::VectorXd jdotV(nc_);
+  system_.jacobianRateTimesVelocity(q, v, jdotV);
+
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(nv_ + nc_, nv_ + nc_);
+  K.topLeftCorner(nv_, nv_) = M;
+  K.topRightCorner(nv_, nc_) = -J.transpose();
+  K.bottomLeftCorner(nc_, nv_) = J;
+  rhs.head(nv_) = -bias;
+  rhs.tail(nc_) = -jdotV;
+  const Eigen::VectorXd x = K.fullPivLu().solve(rhs);
+  vdot = x.head(nv_);
+  lambda = x.tail(nc_);
+}
+
+void GglDae::consistentValues(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u,
+                              Eigen::VectorXd& y, Eigen::VectorXd& yp) const {
+  Eigen::VectorXd vdot, lambda;
+  accelerations(t, q, v, u, vdot, lambda);
+  y = Eigen::VectorXd::Zero(size());
+  yp = Eigen::VectorXd::Zero(size());
+  y.segment(0, nq_) = q;
+  y.segment(nq_, nv_) = v;
+  y.segment(nq_ + nv_, nc_) = lambda;
+  Eigen::VectorXd qdot(nq_);
+  system_.positionRate(q, v, qdot);
+  yp.segment(0, nq_) = qdot;
+  yp.segment(nq_, nv_) = vdot;
+}
+
+double GglDae::constraintResidual(ConstVectorRef y) const {
+  const auto q = y.segment(0, nq_);
+  Eigen::VectorXd phi(nc_);
+  system_.constraints(q, phi);
+  Eigen::MatrixXd phiQ, J;
+  system_.constraintJacobians(q, phiQ, J);
+  const double velocityResidual = nc_ ? (J * y.segment(nq_, nv_)).cwiseAbs().maxCoeff() : 0.0;
+  return std::max(nc_ ? phi.cwiseAbs().maxCoeff() : 0.0, velocityResidual);
+}
+
+double GglDae::energy(ConstVectorRef y) const { return system_.energy(y.segment(0, nq_), y.segment(nq_, nv_)); }
+
+}  // namespace mechsim::core

@@ -1,0 +1,6 @@
+add_subdirectory(sdk)
+foreach(plugin blocks rus6 rrrur3 humanoid)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${plugin}/CMakeLists.txt)
+    add_subdirectory(${plugin})
+  endif()
+endforeach()

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages mechsim needs, skipping those already present.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev            # Eigen 3.4
+  libsundials-dev          # SUNDIALS 6.4 (IDA + dense linear solver)
+  libboost-dev libboost-filesystem-dev   # Boost.DLL (header-only) + Filesystem 1.74
+  libyaml-cpp-dev          # scenario files
+  libgtest-dev libgmock-dev libbenchmark-dev
+  gnuplot-nox              # `mechsim plot`
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo_cmd=()
+  [[ $(id -u) -ne 0 ]] && sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
