@@ -1,0 +1,1 @@
+mechsim_add_test_subdirectories()

@@ -1,0 +1,4 @@
+# Helpers shared by the test suites (finite differences, tolerances).
+add_library(mechsim_test_support INTERFACE)
+target_include_directories(mechsim_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mechsim_test_support INTERFACE Eigen3::Eigen)
