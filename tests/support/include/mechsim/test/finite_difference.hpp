@@ -3,6 +3,7 @@
 //   f'(x) ≈ (f(x+h) − f(x−h)) / 2h,  error ≈ h²/6 |f'''| + ε|f|/h,
 // so h ≈ 1e-5..1e-6 gives ~1e-10 relative for smooth kinematics; tests state their tolerance.
 #include <Eigen/Core>
+#include <algorithm>
 
 namespace mechsim::test {
 
