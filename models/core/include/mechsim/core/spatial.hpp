@@ -1,0 +1,59 @@
+#pragma once
+// Spatial (6-D) vectors in world (ground) coordinates, Featherstone's Plücker convention with the
+// world origin O as reference point:
+//   motion  V = [ω; v_O]   (v_O: velocity of the body point that is momentarily at O)
+//   force   F = [n_O; f]   (n_O: moment about O)
+// Everything is summed in one frame, so the tree algorithms need no frame transforms between bodies.
+#include <Eigen/Core>
+
+#include "mechsim/core/rotations.hpp"
+
+namespace mechsim::core {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+// Motion cross product V ×m M (derivative of a motion vector M moving with velocity V).
+inline Vector6d motionCross(const Vector6d& V, const Vector6d& M) {
+  Vector6d r;
+  r.head<3>() = V.head<3>().cross(M.head<3>());
+  r.tail<3>() = V.head<3>().cross(M.tail<3>()) + V.tail<3>().cross(M.head<3>());
+  return r;
+}
+
+// Force cross product V ×* F.
+inline Vector6d forceCross(const Vector6d& V, const Vector6d& F) {
+  Vector6d r;
+  r.head<3>() = V.head<3>().cross(F.head<3>()) + V.tail<3>().cross(F.tail<3>());
+  r.tail<3>() = V.head<3>().cross(F.tail<3>());
+  return r;
+}
+
+// Spatial inertia about O of a body with mass m, CoM c (world) and inertia I_G about the CoM (world
+// axes): [[I_G − m [c]², m [c]], [−m [c], m 1]].
+inline Matrix6d spatialInertiaAtOrigin(double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& inertiaG) {
+  const Eigen::Matrix3d C = skew(com);
+  Matrix6d I;
+  I.topLeftCorner<3, 3>() = inertiaG - mass * C * C;
+  I.topRightCorner<3, 3>() = mass * C;
+  I.bottomLeftCorner<3, 3>() = -mass * C;
+  I.bottomRightCorner<3, 3>() = mass * Eigen::Matrix3d::Identity();
+  return I;
+}
+
+// A force f with moment n about point P (world) as a spatial force about O.
+inline Vector6d spatialForceAt(const Eigen::Vector3d& point, const Eigen::Vector3d& moment,
+                               const Eigen::Vector3d& force) {
+  Vector6d F;
+  F << moment + point.cross(force), force;
+  return F;
+}
+
+// Velocity [ω; v_P] of the body point P from its spatial velocity V (v_P = v_O + ω × P).
+inline Vector6d velocityAtPoint(const Vector6d& V, const Eigen::Vector3d& point) {
+  Vector6d r;
+  r << V.head<3>(), V.tail<3>() + V.head<3>().cross(point);
+  return r;
+}
+
+}  // namespace mechsim::core

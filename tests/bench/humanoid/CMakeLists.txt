@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+add_executable(bench_core_tree bench_core_tree.cpp)
+target_include_directories(bench_core_tree PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/core_tree)
+target_link_libraries(bench_core_tree PRIVATE mechsim::core benchmark::benchmark mechsim_warnings)

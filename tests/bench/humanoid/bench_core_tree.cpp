@@ -1,0 +1,59 @@
+// Core tree algorithms on the issue-5 reference chain (30 revolute joints): recursive Newton–Euler
+// and forward dynamics (CRBA + Cholesky). Prints the reference torques at full precision first, so
+// anyone can compare them with another library.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+
+#include "mechsim/core/rnea.hpp"
+#include "mechsim/core/tree_forward_dynamics.hpp"
+#include "reference_chain.hpp"
+
+namespace {
+
+using namespace mechsim;
+
+void BM_RneaReferenceChain(benchmark::State& state) {
+  const core::KinematicTree tree = test::referenceChain();
+  core::TreeData data(tree);
+  const auto s = test::referenceChainState();
+  for (auto _ : state) benchmark::DoNotOptimize(core::rnea(tree, data, s.q, s.v, s.a).data());
+}
+BENCHMARK(BM_RneaReferenceChain);
+
+void BM_ForwardDynamicsReferenceChain(benchmark::State& state) {
+  const core::KinematicTree tree = test::referenceChain();
+  core::TreeData data(tree);
+  core::ForwardDynamicsWorkspace work(tree);
+  const auto s = test::referenceChainState();
+  const Eigen::VectorXd tau = core::rnea(tree, data, s.q, s.v, s.a);
+  Eigen::VectorXd a(tree.nv());
+  for (auto _ : state) {
+    core::forwardDynamics(tree, data, work, s.q, s.v, tau, a);
+    benchmark::DoNotOptimize(a.data());
+  }
+}
+BENCHMARK(BM_ForwardDynamicsReferenceChain);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  {
+    const core::KinematicTree tree = test::referenceChain();
+    core::TreeData data(tree);
+    const auto s = test::referenceChainState();
+    const Eigen::VectorXd tau = core::rnea(tree, data, s.q, s.v, s.a);
+    core::ForwardDynamicsWorkspace work(tree);
+    Eigen::VectorXd a(tree.nv());
+    core::forwardDynamics(tree, data, work, s.q, s.v, tau, a);
+    std::printf("reference chain (30 revolute joints): RNEA torques [N.m]\n");
+    for (int i = 0; i < tree.nv(); ++i) std::printf("tau[%2d] = %.17g\n", i, tau[i]);
+    std::printf("forward dynamics round trip: max |a - a_ref| = %.3g rad/s^2\n",
+                (a - s.a).cwiseAbs().maxCoeff());
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
