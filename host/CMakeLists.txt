@@ -10,3 +10,28 @@ target_link_libraries(mechsim_host_plugins
   PRIVATE Boost::headers Boost::filesystem ${CMAKE_DL_LIBS} mechsim_warnings)
 # The build's own plugin folder is the last entry of the default search path.
 target_compile_definitions(mechsim_host_plugins PRIVATE MECHSIM_BUILD_PLUGIN_DIR="${MECHSIM_PLUGIN_DIR}")
+
+# Scenarios, the diagram and its exchange plan, the master and its thread pool, result recording.
+add_library(mechsim_host STATIC
+  src/scenario.cpp src/diagram.cpp src/exchange_plan.cpp src/master.cpp src/step_pool.cpp src/csv_writer.cpp src/plot.cpp)
+add_library(mechsim::host ALIAS mechsim_host)
+target_link_libraries(mechsim_host PUBLIC mechsim::host_plugins Threads::Threads PRIVATE yaml-cpp mechsim_warnings)
+
+# The `mechsim` program.
+add_executable(mechsim
+  cli/main.cpp cli/arguments.cpp cli/plugin_options.cpp cli/progress_bar.cpp
+  cli/run_command.cpp cli/list_command.cpp cli/describe_command.cpp cli/plot_command.cpp)
+target_link_libraries(mechsim PRIVATE mechsim::host mechsim_warnings)
+
+# The conformance kit (mechsim::conformance) is defined under tests/, which is configured after
+# host/, so the choice between the real command and the "not built" one is deferred to the end of
+# the top-level directory.
+function(mechsim_host_add_conformance_command)
+  if(TARGET mechsim::conformance)
+    target_sources(mechsim PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/cli/conformance_command.cpp)
+    target_link_libraries(mechsim PRIVATE mechsim::conformance)
+  else()
+    target_sources(mechsim PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/cli/conformance_missing.cpp)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL mechsim_host_add_conformance_command)

@@ -1,0 +1,11 @@
+// `mechsim conformance`, forwarded to the conformance kit (built with the tests).
+#include <iostream>
+
+#include "commands.hpp"
+#include "mechsim/conformance/cli.hpp"
+
+namespace mechsim::cli {
+
+int conformanceCommand(const std::vector<std::string>& args) { return conformance::runCli(args, std::cout); }
+
+}  // namespace mechsim::cli

@@ -1,0 +1,20 @@
+#include "plugin_options.hpp"
+
+#include <iostream>
+
+namespace mechsim::cli {
+
+std::vector<std::filesystem::path> searchPath(Arguments& args) {
+  std::vector<std::filesystem::path> extra;
+  for (const auto& p : args.options("--plugin-path")) extra.emplace_back(p);
+  return host::PluginRegistry::defaultSearchPath(extra);
+}
+
+host::PluginRegistry loadPlugins(const std::vector<std::filesystem::path>& path, bool warn) {
+  host::PluginRegistry registry(path);
+  if (warn)
+    for (const auto& f : registry.failures()) std::cerr << "mechsim: warning: " << f.reason << "\n";
+  return registry;
+}
+
+}  // namespace mechsim::cli

@@ -1,0 +1,69 @@
+#include <iostream>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "mechsim/host/csv_writer.hpp"
+#include "mechsim/host/diagram.hpp"
+#include "mechsim/host/master.hpp"
+#include "mechsim/host/scenario.hpp"
+#include "plugin_options.hpp"
+#include "progress_bar.hpp"
+
+namespace mechsim::cli {
+
+namespace {
+
+const char* kHelp =
+    "usage: mechsim run SCENARIO [-o FILE] [--threads N] [--set comp.param=value]... [--plugin-path DIR]...\n"
+    "\n"
+    "Runs the scenario file SCENARIO (YAML, see host/README.md) and writes the recorded variables as CSV.\n"
+    "\n"
+    "  -o, --output FILE   results file (default: the scenario's `output`, else SCENARIO's name with .csv)\n"
+    "  --threads N         worker threads for the step phase (default 2); results do not depend on N\n"
+    "  --set c.p=VALUE     override parameter p of component c (SI units; a key ending in _deg is in\n"
+    "                      degrees; c.parameter_set=NAME selects a named parameter set); repeatable\n"
+    "  --plugin-path DIR   search DIR for plugins before MECHSIM_PLUGIN_PATH and the build's folder;\n"
+    "                      repeatable\n"
+    "\n"
+    "Exits 1 if the scenario is invalid or a component fails; the CSV then keeps every row before the\n"
+    "failure.\n";
+
+}  // namespace
+
+int runCommand(const std::vector<std::string>& argv) {
+  Arguments args("run", argv);
+  if (args.help()) {
+    std::cout << kHelp;
+    return 0;
+  }
+  const auto output = args.option("-o", "--output");
+  const auto threads = args.option("--threads");
+  const auto overrides = args.options("--set");
+  host::RunOptions options;
+  if (threads) options.threads = positiveInteger(args, "--threads", *threads);
+  const auto path = searchPath(args);
+  const std::string file = args.positionals(1, 1, "SCENARIO file")[0];
+  const host::PluginRegistry plugins = loadPlugins(path);
+
+  host::Scenario scenario = host::loadScenario(file);
+  for (const auto& o : overrides) host::applyOverride(scenario, o);
+  host::Diagram diagram = host::Diagram::build(scenario, plugins);
+
+  std::filesystem::path results = output ? *output : scenario.output;
+  if (results.empty()) results = std::filesystem::path(file).stem().string() + ".csv";
+  host::CsvWriter csv(results);
+  options.progress = progressBar();
+  options.warning = [](const std::string& w) { std::cerr << "mechsim run: warning: " << w << "\n"; };
+  try {
+    host::runDiagram(diagram, csv, options);
+  } catch (const std::exception&) {
+    if (options.progress) std::cerr << "\n";  // end the progress line
+    std::cerr << "mechsim run: results up to the failure are in " << results.string() << "\n";
+    throw;
+  }
+  std::cerr << "mechsim run: " << diagram.instances().size() << " components, " << diagram.recorded().size()
+            << " recorded variables, results in " << results.string() << "\n";
+  return 0;
+}
+
+}  // namespace mechsim::cli

@@ -1,0 +1,32 @@
+#pragma once
+// Results as CSV: header `time [s],comp.var [unit],...`, one row per communication point with
+// 17 significant digits (doubles round-trip exactly), flushed after every row so that a run that
+// fails at t keeps every row before t.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "mechsim/host/result_sink.hpp"
+
+namespace mechsim::host {
+
+class CsvWriter : public ResultSink {
+ public:
+  // Throws HostError if the file cannot be created.
+  explicit CsvWriter(const std::filesystem::path& file);
+  ~CsvWriter() override;
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+
+  void begin(const std::vector<std::string>& labels) override;
+  void row(double time, const std::vector<double>& values) override;
+
+ private:
+  void check();
+
+  std::filesystem::path path_;
+  std::FILE* file_;
+};
+
+}  // namespace mechsim::host

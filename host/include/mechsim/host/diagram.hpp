@@ -1,0 +1,49 @@
+#pragma once
+// A scenario resolved against its plugins (Drake-style diagram): component instances with their
+// parameters set, connections expanded to scalar links, the recorded variables, and the exchange
+// plan. Building it validates every name, width and causality and throws HostError naming the
+// file:line of the offending element. A Diagram owns live component instances and runs once.
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mechsim/component.hpp"
+#include "mechsim/host/exchange_plan.hpp"
+#include "mechsim/host/plugin_loader.hpp"
+#include "mechsim/host/scenario.hpp"
+
+namespace mechsim::host {
+
+struct Instance {
+  std::string name;
+  std::string kind;
+  std::string where;  // file:line of its definition
+  std::shared_ptr<Component> component;
+};
+
+struct RecordedVariable {
+  std::size_t instance;
+  ValueRef ref;
+  std::string label;  // CSV header: "comp.var [unit]"
+};
+
+class Diagram {
+ public:
+  static Diagram build(const Scenario& scenario, const PluginRegistry& plugins);
+
+  const Experiment& experiment() const noexcept { return experiment_; }
+  const std::vector<Instance>& instances() const noexcept { return instances_; }
+  const std::vector<Link>& links() const noexcept { return links_; }
+  const std::vector<RecordedVariable>& recorded() const noexcept { return recorded_; }
+  const ExchangePlan& plan() const noexcept { return plan_; }
+
+ private:
+  Experiment experiment_;
+  std::vector<Instance> instances_;
+  std::vector<Link> links_;
+  std::vector<RecordedVariable> recorded_;
+  ExchangePlan plan_;
+};
+
+}  // namespace mechsim::host

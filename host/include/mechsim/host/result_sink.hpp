@@ -1,0 +1,16 @@
+#pragma once
+// Where the master puts recorded rows: a CSV file (CsvWriter) or anything else (tests keep them).
+#include <string>
+#include <vector>
+
+namespace mechsim::host {
+
+class ResultSink {
+ public:
+  virtual ~ResultSink() = default;
+  // Called once before the first row; labels are "comp.var [unit]" (time excluded).
+  virtual void begin(const std::vector<std::string>& labels) = 0;
+  virtual void row(double time, const std::vector<double>& values) = 0;
+};
+
+}  // namespace mechsim::host

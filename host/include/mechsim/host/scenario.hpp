@@ -1,0 +1,68 @@
+#pragma once
+// A scenario file as written: experiment, components, connections, recorded outputs and output
+// file (format in host/README.md). Parsing checks syntax and structure only; names are resolved
+// against the components' variables when the Diagram is built. Every element keeps `where`
+// ("file:line") so later errors can point at it.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mechsim::host {
+
+struct Experiment {
+  double start = 0.0;
+  double stop = 0.0;
+  double step = 0.0;       // communication step h > 0; (stop - start) must be a whole number of steps
+  double tolerance = 1e-8; // relative tolerance handed to enterInitialization
+  std::string where;
+};
+
+struct ParameterSpec {
+  std::string name;          // variable name, `_deg` suffix removed
+  double value = 0.0;        // SI (converted to rad if fromDegrees)
+  bool fromDegrees = false;  // the key was `name_deg`
+  std::string where;
+};
+
+struct ComponentSpec {
+  std::string name;  // instance name: letters, digits, '_' (no '.', which separates it from variables)
+  std::string kind;
+  std::optional<std::string> parameterSet;  // a named parameter set of the kind's plugin
+  std::string parameterSetWhere;
+  std::vector<ParameterSpec> parameters;
+  std::string where;
+};
+
+// `from -> to`, each "component.variable" or "component.port".
+struct ConnectionSpec {
+  std::string from, to;
+  std::string where;
+  std::string text() const { return from + " -> " + to; }
+};
+
+// "component.variable", "component.port", or "component" (all of its outputs).
+struct RecordSpec {
+  std::string target;
+  std::string where;
+};
+
+struct Scenario {
+  std::filesystem::path file;
+  Experiment experiment;
+  std::vector<ComponentSpec> components;
+  std::vector<ConnectionSpec> connections;
+  std::vector<RecordSpec> records;  // empty: every output of every component
+  std::string output;               // CSV path (relative to the working directory); may be empty
+  std::string outputWhere;
+};
+
+// Throws HostError naming file:line and the element.
+Scenario loadScenario(const std::filesystem::path& file);
+// `fileName` is only used in messages.
+Scenario parseScenario(const std::string& text, const std::string& fileName);
+
+// Applies `--set comp.param=value` (value in SI, or degrees for a `_deg` key). Throws HostError.
+void applyOverride(Scenario& scenario, const std::string& assignment);
+
+}  // namespace mechsim::host

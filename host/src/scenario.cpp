@@ -1,0 +1,280 @@
+#include "mechsim/host/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "mechsim/host/error.hpp"
+
+namespace mechsim::host {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+const std::string kDegSuffix = "_deg";
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+}
+
+bool validInstanceName(const std::string& name) {
+  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
+  for (char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  return true;
+}
+
+// Parses a whole string as a finite double; false otherwise.
+bool parseDouble(const std::string& s, double& value) {
+  if (s.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  value = std::strtod(s.c_str(), &end);
+  return errno == 0 && end == s.c_str() + s.size() && std::isfinite(value);
+}
+
+// Reads one scenario document; every message starts with "file:line:".
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  std::string at(const YAML::Node& n) const { return file_ + ":" + std::to_string(n.Mark().line + 1); }
+  std::string at(const YAML::Mark& m) const { return file_ + ":" + std::to_string(m.line + 1); }
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
+    throw HostError(at(n) + ": " + what);
+  }
+
+  void expectMap(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsMap()) fail(n, what + " must be a mapping of keys to values");
+  }
+  void expectSequence(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsSequence()) fail(n, what + " must be a list (YAML sequence)");
+  }
+
+  // Refuses keys other than `allowed`, so that a misspelt key is not silently ignored.
+  void onlyKeys(const YAML::Node& map, const std::string& what, const std::set<std::string>& allowed) const {
+    for (const auto& kv : map) {
+      const std::string key = kv.first.Scalar();
+      if (allowed.count(key) == 0) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(kv.first, what + ": unknown key '" + key + "' (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& what) const {
+    YAML::Node n = map[key];
+    if (!n) fail(map, what + ": missing key '" + key + "'");
+    return n;
+  }
+
+  std::string text(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar() || n.Scalar().empty()) fail(n, what + " must be a non-empty string");
+    return n.Scalar();
+  }
+
+  double number(const YAML::Node& n, const std::string& what) const {
+    double value = 0.0;
+    if (!n.IsScalar() || !parseDouble(n.Scalar(), value))
+      fail(n, what + " must be a finite number, got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'");
+    return value;
+  }
+
+ private:
+  std::string file_;
+};
+
+Experiment readExperiment(const Reader& r, const YAML::Node& n) {
+  r.expectMap(n, "experiment");
+  r.onlyKeys(n, "experiment", {"start", "stop", "step", "tolerance"});
+  Experiment e;
+  e.where = r.at(n);
+  if (n["start"]) e.start = r.number(n["start"], "experiment.start");
+  const YAML::Node stop = r.required(n, "stop", "experiment");
+  const YAML::Node step = r.required(n, "step", "experiment");
+  e.stop = r.number(stop, "experiment.stop");
+  e.step = r.number(step, "experiment.step");
+  if (n["tolerance"]) {
+    e.tolerance = r.number(n["tolerance"], "experiment.tolerance");
+    if (e.tolerance <= 0.0) r.fail(n["tolerance"], "experiment.tolerance must be > 0");
+  }
+  std::ostringstream os;
+  os.precision(17);
+  if (e.step <= 0.0) {
+    os << "experiment.step must be > 0, got " << e.step;
+    r.fail(step, os.str());
+  }
+  if (e.stop <= e.start) {
+    os << "experiment.stop (" << e.stop << ") must be greater than experiment.start (" << e.start << ")";
+    r.fail(stop, os.str());
+  }
+  // Communication points are start + k*step; a partial last step would break fixed-step components.
+  const double steps = (e.stop - e.start) / e.step;
+  if (std::abs(steps - std::round(steps)) > 1e-9 * std::max(1.0, steps)) {
+    os << "experiment: stop - start = " << e.stop - e.start << " s is not a whole number of steps of "
+       << e.step << " s";
+    r.fail(step, os.str());
+  }
+  return e;
+}
+
+ParameterSpec parameter(const std::string& key, double value, std::string where) {
+  ParameterSpec p{key, value, false, std::move(where)};
+  if (key.size() > kDegSuffix.size() && key.compare(key.size() - kDegSuffix.size(), kDegSuffix.size(), kDegSuffix) == 0) {
+    p.name = key.substr(0, key.size() - kDegSuffix.size());
+    p.value = value * kPi / 180.0;
+    p.fromDegrees = true;
+  }
+  return p;
+}
+
+ComponentSpec readComponent(const Reader& r, const YAML::Node& n, std::size_t index) {
+  const std::string what = "components[" + std::to_string(index) + "]";
+  r.expectMap(n, what);
+  r.onlyKeys(n, what, {"name", "kind", "parameters", "parameter_set"});
+  ComponentSpec c;
+  c.where = r.at(n);
+  c.name = r.text(r.required(n, "name", what), what + ".name");
+  if (!validInstanceName(c.name))
+    r.fail(n["name"], what + ": component name '" + c.name +
+                          "' must be letters, digits and '_' and not start with a digit ('.' separates the variable)");
+  const std::string self = "component '" + c.name + "'";
+  c.kind = r.text(r.required(n, "kind", self), self + ": kind");
+  if (const YAML::Node set = n["parameter_set"]) {
+    c.parameterSet = r.text(set, self + ": parameter_set");
+    c.parameterSetWhere = r.at(set);
+  }
+  if (const YAML::Node params = n["parameters"]) {
+    r.expectMap(params, self + ": parameters");
+    std::map<std::string, std::string> seen;  // name -> where, to refuse `p` and `p_deg` together
+    for (const auto& kv : params) {
+      const std::string key = r.text(kv.first, self + ": parameter name");
+      ParameterSpec p = parameter(key, r.number(kv.second, self + ": parameter '" + key + "'"), r.at(kv.first));
+      if (auto it = seen.find(p.name); it != seen.end())
+        r.fail(kv.first, self + ": parameter '" + p.name + "' is given twice (also at " + it->second + ")");
+      seen.emplace(p.name, p.where);
+      c.parameters.push_back(std::move(p));
+    }
+  }
+  return c;
+}
+
+ConnectionSpec readConnection(const Reader& r, const YAML::Node& n, std::size_t index) {
+  const std::string what = "connections[" + std::to_string(index) + "]";
+  const std::string s = r.text(n, what);
+  const auto arrow = s.find("->");
+  ConnectionSpec c{trim(s.substr(0, arrow)), arrow == std::string::npos ? "" : trim(s.substr(arrow + 2)), r.at(n)};
+  auto valid = [](const std::string& end) {
+    const auto dot = end.find('.');
+    return dot != std::string::npos && dot > 0 && dot + 1 < end.size();
+  };
+  if (arrow == std::string::npos || !valid(c.from) || !valid(c.to))
+    r.fail(n, what + ": '" + s + "' is not of the form 'component.output -> component.input'");
+  return c;
+}
+
+Scenario readScenario(const Reader& r, const YAML::Node& root, const std::string& file) {
+  if (!root.IsMap()) throw HostError(file + ":1: a scenario must be a mapping with keys experiment, components, ...");
+  r.onlyKeys(root, "scenario", {"experiment", "components", "connections", "record", "output"});
+  Scenario s;
+  s.file = file;
+  s.experiment = readExperiment(r, r.required(root, "experiment", "scenario"));
+
+  const YAML::Node components = r.required(root, "components", "scenario");
+  r.expectSequence(components, "components");
+  if (components.size() == 0) r.fail(components, "components: the scenario has no components");
+  std::map<std::string, std::string> names;  // name -> where
+  for (std::size_t i = 0; i < components.size(); ++i) {
+    ComponentSpec c = readComponent(r, components[i], i);
+    if (auto it = names.find(c.name); it != names.end())
+      r.fail(components[i]["name"], "duplicate component name '" + c.name + "' (first defined at " + it->second + ")");
+    names.emplace(c.name, c.where);
+    s.components.push_back(std::move(c));
+  }
+  if (const YAML::Node connections = root["connections"]) {
+    r.expectSequence(connections, "connections");
+    for (std::size_t i = 0; i < connections.size(); ++i) s.connections.push_back(readConnection(r, connections[i], i));
+  }
+  if (const YAML::Node record = root["record"]) {
+    r.expectSequence(record, "record");
+    for (std::size_t i = 0; i < record.size(); ++i)
+      s.records.push_back({r.text(record[i], "record[" + std::to_string(i) + "]"), r.at(record[i])});
+  }
+  if (const YAML::Node output = root["output"]) {
+    s.output = r.text(output, "output");
+    s.outputWhere = r.at(output);
+  }
+  return s;
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& text, const std::string& fileName) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw HostError(fileName + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  try {
+    return readScenario(Reader(fileName), root, fileName);
+  } catch (const YAML::Exception& e) {  // e.g. a key that is itself a collection
+    throw HostError(fileName + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+Scenario loadScenario(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw HostError("scenario file '" + file.string() + "' cannot be opened");
+  std::stringstream text;
+  text << in.rdbuf();
+  Scenario s = parseScenario(text.str(), file.string());
+  s.file = file;
+  return s;
+}
+
+void applyOverride(Scenario& scenario, const std::string& assignment) {
+  const std::string where = "--set " + assignment;
+  const auto eq = assignment.find('=');
+  const std::string target = trim(assignment.substr(0, eq));
+  const auto dot = target.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot == 0 || dot + 1 == target.size())
+    throw HostError(where + ": expected component.parameter=value");
+  const std::string component = target.substr(0, dot);
+  const std::string key = target.substr(dot + 1);
+  const std::string valueText = trim(assignment.substr(eq + 1));
+  for (auto& c : scenario.components) {
+    if (c.name != component) continue;
+    double value = 0.0;
+    if (!parseDouble(valueText, value)) {
+      if (key == "parameter_set" && !valueText.empty()) {  // a named set, as in the file
+        c.parameterSet = valueText;
+        c.parameterSetWhere = where;
+        return;
+      }
+      throw HostError(where + ": '" + valueText + "' is not a finite number");
+    }
+    ParameterSpec p = parameter(key, value, where);
+    for (auto& existing : c.parameters) {
+      if (existing.name == p.name) {
+        existing = p;
+        return;
+      }
+    }
+    c.parameters.push_back(p);
+    return;
+  }
+  throw HostError(where + ": no component '" + component + "' in " + scenario.file.string());
+}
+
+}  // namespace mechsim::host
