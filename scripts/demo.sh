@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs missing Debian packages, builds mechsim and runs the main demo scenario, then plots it.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+jobs=${MECHSIM_JOBS:-2}
+scenario=${1:-$root/scenarios/rus6_tracking.yaml}
+"$root/scripts/setup-debian.sh"
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$root/build" -j"$jobs"
+mkdir -p "$root/out"
+results="$root/out/$(basename "${scenario%.yaml}").csv"
+"$root/build/bin/mechsim" run "$scenario" -o "$results"
+"$root/build/bin/mechsim" plot "$results" -o "$root/out"
+echo "demo: results in $results, figures in $root/out" >&2

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Builds mechsim and runs the whole test suite twice: a Release build with warnings as errors, then
+# an AddressSanitizer + UndefinedBehaviorSanitizer build. Installs missing Debian packages first.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+jobs=${MECHSIM_JOBS:-2}
+"$root/scripts/setup-debian.sh"
+
+echo "== Release build (-Werror) and tests" >&2
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DMECHSIM_WERROR=ON
+cmake --build "$root/build" -j"$jobs"
+ctest --test-dir "$root/build" -j"$jobs" --output-on-failure --timeout 900
+
+echo "== ASan + UBSan build and tests" >&2
+cmake -S "$root" -B "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMECHSIM_WERROR=ON \
+  -DMECHSIM_SANITIZE=ON -DMECHSIM_BUILD_BENCHMARKS=OFF
+cmake --build "$root/build-sanitize" -j"$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$root/build-sanitize" -j"$jobs" --output-on-failure --timeout 1800
+echo "== all tests passed" >&2
