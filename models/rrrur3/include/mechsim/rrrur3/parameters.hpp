@@ -1,0 +1,49 @@
+#pragma once
+// Parameters of the 3-RRRUR mechanism as plain data, in SI units (spec §4). Defaults are Table
+// 2.6.1 of the thesis converted from mm/deg; every value can be overridden by name:
+//   "h65"          all three chains          "chain2.h65"   chain 2 only (chains are 1..3)
+//   "m5", "G5.y"   platform                   "g"            gravity magnitude (along −k0)
+//   "thesis_z57", "platform_cog_at_centre", "fe_world_fixed"  options (0 or 1, spec §4.2)
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+namespace mechsim::rrrur3 {
+
+inline constexpr int kChains = 3;
+inline constexpr int kChainJoints = 6;  // θ54, θ76, θ98, θ1110, θ1211, θ1413
+inline constexpr int kLinks = 4;        // bodies 1i..4i
+
+struct ChainParameters {
+  double beta10 = 0.0, h21 = 0.0, beta32 = 0.0, h43 = 0.0;             // base placement
+  double h65 = 0.0, h87 = 0.0, h109 = 0.0, h1312 = 0.0, h1514 = 0.0;   // link lengths
+  double beta1615 = 0.0, beta1716 = 0.0;                               // platform attachment
+  std::array<double, kLinks> mass{};                                    // m1..m4
+  std::array<Eigen::Vector3d, kLinks> cog{};  // G1 in frame 5, G2 in 7, G3 in 9, G4 in 12 (E25)
+  Eigen::Vector3d r57 = Eigen::Vector3d::Zero();  // printed frame-7 origin in frame 5 (E17 option)
+  double linkRadius = 0.0;                        // default cylinder inertias (§4.2)
+};
+
+struct Parameters {
+  std::array<ChainParameters, kChains> chain;
+  double platformMass = 0.0;
+  Eigen::Vector3d platformCog = Eigen::Vector3d::Zero();  // G5 in frame 17
+  double gravity = 0.0;                                   // along −k0
+  bool thesisZ57 = false;            // E17: statics lever (0, 50, 10) mm for body 1
+  bool platformCogAtCentre = false;  // E24: G5 at the platform centre
+  bool feWorldFixed = false;         // E30: F_e given in frame 0 instead of frame 17
+
+  // Table 2.6.1 in SI with the spec's [D] defaults.
+  static Parameters thesis();
+  // Sets one parameter by name (see above); throws InvalidInputError naming it if unknown/non-finite.
+  void set(const std::string& name, double value);
+  double get(const std::string& name) const;
+  // Every settable name, chain-specific ones included.
+  static std::vector<std::string> names();
+};
+
+// The thesis's external platform load F_e = [f; m] (§3.2.6): [0, 0, 2 N, 0, 0, 0.5 N·m].
+Eigen::Matrix<double, 6, 1> thesisExternalLoad();
+
+}  // namespace mechsim::rrrur3

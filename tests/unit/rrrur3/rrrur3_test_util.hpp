@@ -1,0 +1,39 @@
+#pragma once
+// Shared helpers of the rrrur3 test suites: seeded random configurations and pose errors.
+#include <Eigen/Core>
+#include <cmath>
+#include <random>
+
+#include "mechsim/core/rotations.hpp"
+#include "mechsim/rrrur3/chain_kinematics.hpp"
+#include "mechsim/rrrur3/inverse_kinematics.hpp"
+#include "mechsim/rrrur3/platform.hpp"
+
+namespace mechsim::rrrur3::test {
+
+inline constexpr int kRandomSamples = 200;  // spec §11: "random" means at least 100 seeded samples
+
+inline Vector6d randomChainQ(std::mt19937& rng) {
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  Vector6d q;
+  for (int j = 0; j < 6; ++j) q[j] = angle(rng);
+  return q;
+}
+
+// Max-norm of T_017 − T_0P (rotation entries unitless, lengths in m), as §5.1 measures closure.
+inline double closureError(const ChainFrames& f, const PlatformPose& pose) {
+  return std::max((f.R17 - pose.R).cwiseAbs().maxCoeff(), (f.P - pose.P).cwiseAbs().maxCoeff());
+}
+
+inline PlatformPose chainTipPose(const Model& model, int chain, const Vector6d& q) {
+  const ChainFrames f = chainFrames(model.chain[chain], q);
+  return {f.P, f.R17};
+}
+
+inline double wrappedDistance(const Vector6d& a, const Vector6d& b) {
+  double d = 0.0;
+  for (int j = 0; j < 6; ++j) d = std::max(d, std::abs(wrapAngle(a[j] - b[j])));
+  return d;
+}
+
+}  // namespace mechsim::rrrur3::test
