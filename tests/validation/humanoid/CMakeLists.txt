@@ -1,3 +1,3 @@
 mechsim_add_gtest(NAME test_humanoid_model
-  SOURCES test_model_and_ik.cpp test_dynamics.cpp test_gait.cpp
+  SOURCES test_model_and_ik.cpp test_dynamics.cpp test_gait.cpp test_balance.cpp
   LINK mechsim::humanoid_model)
