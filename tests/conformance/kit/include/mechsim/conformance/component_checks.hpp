@@ -1,0 +1,43 @@
+#pragma once
+// Checks of one component kind against the Component contract (interfaces/mechsim/component.hpp).
+// Each takes a factory so it can make as many fresh instances as it needs.
+//
+// The "standard run" they share: start values for every parameter and input, enterInitialization(
+// 1e-8, 0, 10), exitInitialization, then 20 steps of 1 ms with the inputs held.
+#include <functional>
+#include <memory>
+
+#include "mechsim/component.hpp"
+#include "mechsim/conformance/result.hpp"
+
+namespace mechsim::conformance {
+
+using ComponentFactory = std::function<std::shared_ptr<Component>()>;
+
+// component.instantiate: the factory gives an instance whose info().kind is `kind`.
+Finding checkInstantiate(const ComponentFactory& make, const std::string& kind);
+// component.metadata: unique value references and names; FMI 3.0 causality/variability/initial
+// combinations; SI units; finite start values; ports naming existing variables of their causality;
+// dependsOn only on outputs and only naming inputs.
+Finding checkMetadata(const ComponentFactory& make);
+// component.run: the standard run succeeds and every output is finite throughout.
+Finding checkStandardRun(const ComponentFactory& make);
+// component.lifecycle: every out-of-order call returns an error status with a message, never ok.
+Finding checkLifecycle(const ComponentFactory& make);
+// component.determinism: two fresh instances give bit-identical outputs; so does stepping again
+// after restoreState of a state saved before the step.
+Finding checkDeterminism(const ComponentFactory& make);
+// component.independence: two instances with different inputs, called alternately, give the outputs
+// each gives alone (no hidden shared state).
+Finding checkIndependence(const ComponentFactory& make);
+// component.threads: two instances stepped at the same time on two threads give the outputs of
+// stepping them one after the other.
+Finding checkThreads(const ComponentFactory& make);
+// component.invalid_values: NaN/±Inf parameters and inputs are refused with an error status; absurd
+// parameter values (0, ±1e30) give an error status or finite outputs, never non-finite ones.
+Finding checkInvalidValues(const ComponentFactory& make);
+// component.step_size: varying communication steps are accepted if canHandleVariableStepSize, and
+// otherwise a step size other than the first is refused with an error status.
+Finding checkStepSize(const ComponentFactory& make);
+
+}  // namespace mechsim::conformance

@@ -1,0 +1,123 @@
+#include "component_harness.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "mechsim/conformance/isolation.hpp"
+
+namespace mechsim::conformance {
+
+std::vector<ValueRef> refsWith(const ComponentInfo& info, Causality causality) {
+  std::vector<ValueRef> refs;
+  for (const auto& v : info.variables)
+    if (v.causality == causality) refs.push_back(v.valueRef);
+  return refs;
+}
+
+std::string nameOf(const ComponentInfo& info, ValueRef ref) {
+  for (const auto& v : info.variables)
+    if (v.valueRef == ref) return v.name;
+  return "#" + std::to_string(ref);
+}
+
+Stimulus startInputs(const ComponentInfo& info) {
+  Stimulus s;
+  for (const auto& v : info.variables)
+    if (v.causality == Causality::input) {
+      s.refs.push_back(v.valueRef);
+      s.values.push_back(v.start);
+    }
+  return s;
+}
+
+Stimulus perturbedInputs(const ComponentInfo& info) {
+  Stimulus s = startInputs(info);
+  for (double& x : s.values) x += 1e-3 * std::max(1.0, std::abs(x));
+  return s;
+}
+
+std::string callError(const Component& c, const std::string& call, Status s) {
+  if (succeeded(s)) return {};
+  return call + " returned " + toString(s) + ": " + c.lastMessage();
+}
+
+std::string record(Component& c, double t, Trace& trace) {
+  const auto outs = refsWith(c.info(), Causality::output);
+  std::vector<double> row(outs.size());
+  if (auto e = callError(c, "getReal(outputs)", c.getReal(outs.data(), outs.size(), row.data())); !e.empty())
+    return e;
+  trace.times.push_back(t);
+  trace.outputs.push_back(std::move(row));
+  return {};
+}
+
+std::string setInputs(Component& c, const Stimulus& inputs) {
+  return callError(c, "setReal(inputs)", c.setReal(inputs.refs.data(), inputs.refs.size(), inputs.values.data()));
+}
+
+std::string firstNonFinite(const ComponentInfo& info, const Trace& trace) {
+  std::vector<std::string> names;
+  for (const auto& v : info.variables)
+    if (v.causality == Causality::output) names.push_back(v.name);
+  for (std::size_t k = 0; k < trace.outputs.size(); ++k)
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (!std::isfinite(trace.outputs[k][i])) {
+        std::ostringstream os;
+        os.precision(10);
+        os << "output '" << names[i] << "' = " << trace.outputs[k][i] << " at t = " << trace.times[k] << " s";
+        return os.str();
+      }
+  return {};
+}
+
+std::string initialize(Component& c, const Stimulus& inputs, Trace& trace) {
+  progress("enterInitialization on a fresh instance");
+  std::ostringstream call;
+  call << "enterInitialization(" << kTolerance << ", " << kStartTime << ", " << kStopTime << ")";
+  if (auto e = callError(c, call.str(), c.enterInitialization(kTolerance, kStartTime, kStopTime)); !e.empty())
+    return e;
+  progress("setReal(inputs) during initialization");
+  if (auto e = setInputs(c, inputs); !e.empty()) return e;
+  progress("exitInitialization");
+  if (auto e = callError(c, "exitInitialization()", c.exitInitialization()); !e.empty()) return e;
+  return record(c, kStartTime, trace);
+}
+
+std::string step(Component& c, const Stimulus& inputs, double h, Trace& trace) {
+  const double t = trace.times.empty() ? kStartTime : trace.times.back();
+  std::ostringstream call;
+  call.precision(17);
+  call << "doStep(" << t << ", " << h << ")";
+  progress(call.str());
+  if (auto e = setInputs(c, inputs); !e.empty()) return e;
+  if (auto e = callError(c, call.str(), c.doStep(t, h)); !e.empty()) return e;
+  return record(c, t + h, trace);
+}
+
+std::string standardRun(Component& c, const Stimulus& inputs, Trace& trace) {
+  if (auto e = initialize(c, inputs, trace); !e.empty()) return e;
+  for (int k = 0; k < kSteps; ++k)
+    if (auto e = step(c, inputs, kStepSize, trace); !e.empty()) return e;
+  return {};
+}
+
+std::string compareTraces(const ComponentInfo& info, const Trace& a, const Trace& b) {
+  std::vector<std::string> names;
+  for (const auto& v : info.variables)
+    if (v.causality == Causality::output) names.push_back(v.name);
+  if (a.outputs.size() != b.outputs.size())
+    return "the runs recorded " + std::to_string(a.outputs.size()) + " and " + std::to_string(b.outputs.size()) + " rows";
+  for (std::size_t k = 0; k < a.outputs.size(); ++k)
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const double x = a.outputs[k][i], y = b.outputs[k][i];
+      if (std::memcmp(&x, &y, sizeof x) == 0) continue;
+      std::ostringstream os;
+      os.precision(17);
+      os << "output '" << names[i] << "' at t = " << a.times[k] << " s: " << x << " vs " << y;
+      return os.str();
+    }
+  return {};
+}
+
+}  // namespace mechsim::conformance

@@ -1,0 +1,57 @@
+#pragma once
+// The standard run that the component checks share, and helpers to report calls that failed.
+#include <string>
+#include <vector>
+
+#include "mechsim/component.hpp"
+
+namespace mechsim::conformance {
+
+inline constexpr double kTolerance = 1e-8;  // passed to enterInitialization
+inline constexpr double kStartTime = 0.0;
+inline constexpr double kStopTime = 10.0;
+inline constexpr double kStepSize = 1e-3;
+inline constexpr int kSteps = 20;
+
+std::vector<ValueRef> refsWith(const ComponentInfo& info, Causality causality);
+// The name of the variable with value reference `ref` ("#ref" if there is none).
+std::string nameOf(const ComponentInfo& info, ValueRef ref);
+
+// Values for the inputs, held over a run.
+struct Stimulus {
+  std::vector<ValueRef> refs;
+  std::vector<double> values;
+};
+// Every input at its start value.
+Stimulus startInputs(const ComponentInfo& info);
+// Every input moved off its start value by 1e-3 · max(1, |start|), so two instances differ.
+Stimulus perturbedInputs(const ComponentInfo& info);
+
+// Outputs after exitInitialization and after each step.
+struct Trace {
+  std::vector<double> times;
+  std::vector<std::vector<double>> outputs;  // one row per time, in refsWith(info, output) order
+};
+
+// "" if the call succeeded, else "<call> returned <status>: <message>".
+std::string callError(const Component& c, const std::string& call, Status s);
+
+// setReal of every input of the stimulus; "" or the reason it failed.
+std::string setInputs(Component& c, const Stimulus& inputs);
+// Appends the outputs at time t to the trace; "" or the reason getReal failed.
+std::string record(Component& c, double t, Trace& trace);
+// The first non-finite output in the trace ("" if none).
+std::string firstNonFinite(const ComponentInfo& info, const Trace& trace);
+
+// Start values in, enterInitialization, inputs, exitInitialization; records the first row.
+// Returns "" or the reason it failed.
+std::string initialize(Component& c, const Stimulus& inputs, Trace& trace);
+// One step from trace.times.back() with the inputs set first; records a row.
+std::string step(Component& c, const Stimulus& inputs, double h, Trace& trace);
+// initialize + kSteps steps of kStepSize.
+std::string standardRun(Component& c, const Stimulus& inputs, Trace& trace);
+
+// "" if a and b are bit-identical, else which output first differs, when, and the two values.
+std::string compareTraces(const ComponentInfo& info, const Trace& a, const Trace& b);
+
+}  // namespace mechsim::conformance
