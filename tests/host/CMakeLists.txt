@@ -1,1 +1,20 @@
-mechsim_add_test_subdirectories()
+# Host tests: plugin loading, scenario errors, the master, the CLI. They use the fixture plugins in
+# fixtures/ (their own folders) and, where present, the real blocks plugin from the build.
+set(MECHSIM_HOST_FIXTURE_DIR ${CMAKE_BINARY_DIR}/tests/host/plugins CACHE INTERNAL "host fixture plugin folder")
+set(MECHSIM_HOST_BROKEN_DIR ${CMAKE_BINARY_DIR}/tests/host/broken-plugins CACHE INTERNAL "broken plugin folder")
+add_subdirectory(fixtures)
+
+set(sources plugin_loader_test.cpp scenario_errors_test.cpp scenario_parameters_test.cpp master_test.cpp
+  step_pool_test.cpp plot_test.cpp cli_test.cpp)
+mechsim_add_gtest(NAME host_tests SOURCES ${sources} LINK mechsim::host)
+add_dependencies(host_tests mechsim_host_fixtures mechsim)
+if(TARGET mechsim_plugin_blocks)
+  add_dependencies(host_tests mechsim_plugin_blocks)
+endif()
+target_include_directories(host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(host_tests PRIVATE
+  MECHSIM_HOST_FIXTURE_DIR="${MECHSIM_HOST_FIXTURE_DIR}"
+  MECHSIM_HOST_BROKEN_DIR="${MECHSIM_HOST_BROKEN_DIR}"
+  MECHSIM_BUILD_PLUGIN_DIR="${MECHSIM_PLUGIN_DIR}"
+  MECHSIM_BINARY="$<TARGET_FILE:mechsim>"
+  MECHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,168 @@
+// The `mechsim` binary: exit codes, messages, --help on every command, run/list/describe/plot.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "host_test_support.hpp"
+
+namespace mechsim::host::test {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const std::string kPlugins = " --plugin-path '" + kFixtureDir.string() + "'";
+
+const std::string kScenario =
+    "experiment: {stop: 1, step: 0.05}\n"
+    "components:\n"
+    "  - {name: src, kind: fixture.source, parameters: {slope: 2, phase_deg: 30}}\n"
+    "  - {name: b1, kind: fixture.busy, parameters: {work: 100}}\n"
+    "  - {name: b2, kind: fixture.busy, parameters: {work: 100}}\n"
+    "  - {name: g, kind: fixture.gain}\n"
+    "connections: [src.y1 -> b1.u, src.y0 -> b2.u, src.out -> g.in]\n"
+    "output: from_file.csv\n";
+
+TEST(Cli, HelpOnEveryCommand) {
+  const CommandResult top = runMechsim("--help");
+  EXPECT_EQ(top.exitCode, 0);
+  EXPECT_THAT(top.output, HasSubstr("run SCENARIO"));
+  for (const char* command : {"run", "list", "describe", "plot", "conformance"}) {
+    const CommandResult r = runMechsim(std::string(command) + " --help");
+    EXPECT_EQ(r.exitCode, 0) << command << ": " << r.output;
+    EXPECT_THAT(r.output, HasSubstr(std::string("mechsim ") + command)) << command;
+  }
+}
+
+TEST(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(runMechsim("").exitCode, 2);
+  const CommandResult unknown = runMechsim("frobnicate");
+  EXPECT_EQ(unknown.exitCode, 2);
+  EXPECT_THAT(unknown.output, HasSubstr("unknown command 'frobnicate'"));
+  const CommandResult noFile = runMechsim("run");
+  EXPECT_EQ(noFile.exitCode, 2);
+  EXPECT_THAT(noFile.output, HasSubstr("missing SCENARIO file"));
+  const CommandResult threads = runMechsim("run x.yaml --threads 0");
+  EXPECT_EQ(threads.exitCode, 2);
+  EXPECT_THAT(threads.output, HasSubstr("--threads needs a whole number"));
+  EXPECT_EQ(runMechsim("list --bogus").exitCode, 2);
+}
+
+TEST(Cli, RunWritesCsvAndThreadCountDoesNotChangeIt) {
+  const fs::path dir = scratchDir();
+  const fs::path scenario = writeFile(dir / "s.yaml", kScenario);
+  const CommandResult one = runMechsim("run '" + scenario.string() + "' --threads 1 -o '" + (dir / "one.csv").string() + "'" + kPlugins);
+  ASSERT_EQ(one.exitCode, 0) << one.output;
+  const CommandResult two = runMechsim("run '" + scenario.string() + "' --threads 2 -o '" + (dir / "two.csv").string() + "'" + kPlugins);
+  ASSERT_EQ(two.exitCode, 0) << two.output;
+  const std::string csv = readFile(dir / "one.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "time [s],src.y0 [m],src.y1 [m],b1.y [1],b2.y [1],g.y0 [m],g.y1 [m]");
+  EXPECT_EQ(readLines(dir / "one.csv").size(), 22u);  // header + t = 0, 0.05, ..., 1
+  EXPECT_EQ(csv, readFile(dir / "two.csv"));          // byte for byte: 17 digits round-trip doubles
+  // Without -o the scenario's `output` is used, relative to the working directory.
+  const CommandResult fromFile = runMechsim("run '" + scenario.string() + "'" + kPlugins, "cd '" + dir.string() + "' &&");
+  ASSERT_EQ(fromFile.exitCode, 0) << fromFile.output;
+  EXPECT_EQ(readFile(dir / "from_file.csv"), csv);
+}
+
+TEST(Cli, SetOverridesAParameter) {
+  const fs::path dir = scratchDir();
+  const fs::path scenario = writeFile(dir / "s.yaml", kScenario);
+  const CommandResult r = runMechsim("run '" + scenario.string() + "' --set src.slope=-4 --set g.k=0.5 -o '" +
+                                     (dir / "r.csv").string() + "'" + kPlugins);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  // Last row, t = 1: src.y0 = -4 * 1 and g.y0 = 0.5 * src.y0 (exact binary values).
+  EXPECT_EQ(readLines(dir / "r.csv").back().substr(0, 5), "1,-4,");
+  EXPECT_THAT(readLines(dir / "r.csv").back(), HasSubstr(",-2,"));
+  const CommandResult bad = runMechsim("run '" + scenario.string() + "' --set nobody.k=1" + kPlugins);
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_THAT(bad.output, HasSubstr("--set nobody.k=1: no component 'nobody'"));
+}
+
+TEST(Cli, InvalidScenarioExitsWithOneNamingFileAndLine) {
+  const fs::path dir = scratchDir();
+  const fs::path scenario = writeFile(dir / "bad.yaml",
+                                      "experiment: {stop: 1, step: 0.1}\n"
+                                      "components:\n"
+                                      "  - {name: a, kind: fixture.nope}\n");
+  const CommandResult r = runMechsim("run '" + scenario.string() + "'" + kPlugins);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_THAT(r.output, HasSubstr(scenario.string() + ":3: component 'a': unknown component kind 'fixture.nope'"));
+  EXPECT_EQ(runMechsim("run '" + (dir / "absent.yaml").string() + "'" + kPlugins).exitCode, 1);
+}
+
+TEST(Cli, FailingComponentExitsWithOneAndKeepsRowsBeforeTheFailure) {
+  const fs::path dir = scratchDir();
+  const fs::path scenario = writeFile(dir / "fail.yaml",
+                                      "experiment: {stop: 2, step: 0.125}\n"
+                                      "components:\n"
+                                      "  - {name: f, kind: fixture.fail_at, parameters: {fail_time: 0.75}}\n");
+  const CommandResult r = runMechsim("run '" + scenario.string() + "' -o '" + (dir / "r.csv").string() + "'" + kPlugins);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_THAT(r.output, HasSubstr("component 'f' (kind fixture.fail_at): doStep at t = 0.75 s"));
+  const auto lines = readLines(dir / "r.csv");
+  ASSERT_EQ(lines.size(), 8u);  // header + t = 0, 0.125, ..., 0.75
+  EXPECT_EQ(lines.back(), "0.75,6");
+}
+
+TEST(Cli, ListShowsPluginsKindsAndLoadFailures) {
+  const CommandResult r = runMechsim("list" + kPlugins + " --plugin-path '" + kBrokenDir.string() + "'");
+  EXPECT_EQ(r.exitCode, 0) << r.output;  // load failures are reported, not fatal
+  EXPECT_THAT(r.output, HasSubstr("host_fixture 0.1.0 (ABI " + std::to_string(kAbiMajor) + "." +
+                                  std::to_string(kAbiMinor) + ", with mechanism)"));
+  EXPECT_THAT(r.output, HasSubstr("    fixture.fail_at  fails the step starting at or after fail_time"));
+  EXPECT_THAT(r.output, HasSubstr("load failures:"));
+  EXPECT_THAT(r.output, HasSubstr("libmechsim_host_fixture_future_abi.so': plugin ABI version"));
+}
+
+TEST(Cli, RunGoesOnPastBrokenPlugins) {
+  const fs::path dir = scratchDir();
+  const fs::path scenario = writeFile(dir / "s.yaml", kScenario);
+  const CommandResult r = runMechsim("run '" + scenario.string() + "' -o '" + (dir / "r.csv").string() + "'" + kPlugins +
+                                     " --plugin-path '" + kBrokenDir.string() + "'");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("warning: plugin file"));
+}
+
+TEST(Cli, DescribeShowsVariablesAndPorts) {
+  const CommandResult r = runMechsim("describe fixture.gain" + kPlugins);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("fixture.gain: out = k * in, direct feedthrough"));
+  EXPECT_THAT(r.output, HasSubstr("causality"));
+  EXPECT_THAT(r.output, HasSubstr("y1    output     continuous   m     0      k * u1       u1"));
+  EXPECT_THAT(r.output, HasSubstr("in    input      2      u0, u1"));
+  const CommandResult unknown = runMechsim("describe fixture.nope" + kPlugins);
+  EXPECT_EQ(unknown.exitCode, 1);
+  EXPECT_THAT(unknown.output, HasSubstr("unknown component kind 'fixture.nope'"));
+}
+
+TEST(Cli, PlotWritesPngFigures) {
+  const fs::path dir = scratchDir();
+  const fs::path scenario = writeFile(dir / "s.yaml", kScenario);
+  ASSERT_EQ(runMechsim("run '" + scenario.string() + "' -o '" + (dir / "r.csv").string() + "'" + kPlugins).exitCode, 0);
+  const CommandResult r = runMechsim("plot '" + (dir / "r.csv").string() + "' -o '" + (dir / "fig").string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const char* png : {"r_src_m.png", "r_b1_1.png", "r_b2_1.png", "r_g_m.png"}) {
+    const std::string bytes = readFile(dir / "fig" / png);
+    ASSERT_GE(bytes.size(), 8u) << png;
+    EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;  // PNG signature: \x89 P N G
+  }
+}
+
+TEST(Cli, PlotWithoutGnuplotFailsClearly) {
+  const fs::path dir = scratchDir();
+  writeFile(dir / "r.csv", "time [s],a.x [m]\n0,1\n");
+  const CommandResult r = runMechsim("plot '" + (dir / "r.csv").string() + "'", "PATH=/nonexistent");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_THAT(r.output, HasSubstr("gnuplot is not on PATH"));
+}
+
+TEST(Cli, ProgressBarOnlyOnATerminal) {
+  // Under ctest stderr is a pipe: no carriage-return progress line may appear in the output.
+  const fs::path dir = scratchDir();
+  const fs::path scenario = writeFile(dir / "s.yaml", kScenario);
+  const CommandResult r = runMechsim("run '" + scenario.string() + "' -o '" + (dir / "r.csv").string() + "'" + kPlugins);
+  EXPECT_THAT(r.output, Not(HasSubstr("\r[")));
+}
+
+}  // namespace
+}  // namespace mechsim::host::test

@@ -1,0 +1,98 @@
+#pragma once
+// Helpers for the host tests: a scratch folder, scenario files written from strings, the fixture
+// plugin registry, running the `mechsim` binary, and an in-memory result sink.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mechsim/host/plugin_loader.hpp"
+#include "mechsim/host/result_sink.hpp"
+
+namespace mechsim::host::test {
+
+namespace fs = std::filesystem;
+
+inline const fs::path kFixtureDir = MECHSIM_HOST_FIXTURE_DIR;
+inline const fs::path kBrokenDir = MECHSIM_HOST_BROKEN_DIR;
+inline const fs::path kFixturePlugin = kFixtureDir / "libmechsim_host_fixture.so";
+
+// A fresh folder per test, named after it.
+inline fs::path scratchDir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() / "mechsim_host_tests" /
+                       (std::string(info->test_suite_name()) + "." + info->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+inline fs::path writeFile(const fs::path& file, const std::string& text) {
+  std::ofstream(file) << text;
+  return file;
+}
+
+inline std::string readFile(const fs::path& file) {
+  std::stringstream s;
+  s << std::ifstream(file).rdbuf();
+  return s.str();
+}
+
+inline std::vector<std::string> readLines(const fs::path& file) {
+  std::vector<std::string> lines;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+inline const PluginRegistry& fixturePlugins() {
+  static const PluginRegistry registry({kFixtureDir});
+  return registry;
+}
+
+struct CommandResult {
+  int exitCode;
+  std::string output;  // stdout and stderr together
+};
+
+// Runs `mechsim ARGS` through the shell (ARGS is shell text), capturing stdout and stderr.
+inline CommandResult runMechsim(const std::string& args, const std::string& env = "") {
+  const std::string command = env + " '" + std::string(MECHSIM_BINARY) + "' " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return {-1, "popen failed"};
+  std::string output;
+  char buffer[4096];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+// Keeps every row in memory.
+class MemorySink : public ResultSink {
+ public:
+  void begin(const std::vector<std::string>& labels) override { labels_ = labels; }
+  void row(double time, const std::vector<double>& values) override {
+    times.push_back(time);
+    rows.push_back(values);
+  }
+  // Column of `label` (e.g. "g.y0 [m]").
+  std::size_t column(const std::string& label) const {
+    for (std::size_t i = 0; i < labels_.size(); ++i)
+      if (labels_[i] == label) return i;
+    ADD_FAILURE() << "no column '" << label << "'";
+    return 0;
+  }
+  const std::vector<std::string>& labels() const { return labels_; }
+  std::vector<double> times;
+  std::vector<std::vector<double>> rows;
+
+ private:
+  std::vector<std::string> labels_;
+};
+
+}  // namespace mechsim::host::test

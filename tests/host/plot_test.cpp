@@ -1,0 +1,46 @@
+// Plot planning: columns grouped by component and unit, axis labels with units, and a script that
+// gnuplot runs to real PNG files.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "host_test_support.hpp"
+#include "mechsim/host/error.hpp"
+#include "mechsim/host/plot.hpp"
+
+namespace mechsim::host::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(Plot, ColumnsAreGroupedByComponentAndUnit) {
+  const fs::path csv = writeFile(scratchDir() / "r.csv",
+                                 "time [s],a.x [m],a.theta [rad],b.x [m],a.y [m]\n0,1,2,3,4\n1,1,2,3,4\n");
+  const auto figures = planFigures(readResultColumns(csv), csv, "out");
+  ASSERT_EQ(figures.size(), 3u);
+  EXPECT_EQ(figures[0].component, "a");
+  EXPECT_EQ(figures[0].unit, "m");
+  ASSERT_EQ(figures[0].columns.size(), 2u);
+  EXPECT_EQ(figures[0].columns[0].index, 2u);  // gnuplot columns: time is 1
+  EXPECT_EQ(figures[0].columns[1].index, 5u);
+  EXPECT_EQ(figures[1].unit, "rad");
+  EXPECT_EQ(figures[2].component, "b");
+  EXPECT_EQ(figures[0].png, fs::path("out") / "r_a_m.png");
+
+  const std::string script = gnuplotScript(csv, figures);
+  EXPECT_THAT(script, HasSubstr("set xlabel 'time [s]'"));
+  EXPECT_THAT(script, HasSubstr("set ylabel 'a [rad]'"));
+  EXPECT_THAT(script, HasSubstr("using 1:5 with lines title 'a.y'"));
+}
+
+TEST(Plot, FileThatIsNoResultsFileIsRefused) {
+  const fs::path csv = writeFile(scratchDir() / "r.csv", "t,x\n0,1\n");
+  try {
+    readResultColumns(csv);
+    FAIL() << "accepted";
+  } catch (const HostError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("r.csv:1: not a mechsim results file"));
+  }
+}
+
+}  // namespace
+}  // namespace mechsim::host::test

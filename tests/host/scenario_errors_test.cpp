@@ -1,0 +1,281 @@
+// Every malformed scenario gives its own message naming file:line and the element that is wrong.
+// Line numbers are those of the YAML text in each test (counted from 1).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "host_test_support.hpp"
+#include "mechsim/host/diagram.hpp"
+#include "mechsim/host/error.hpp"
+#include "mechsim/host/scenario.hpp"
+
+namespace mechsim::host::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Loads `yaml` from a file and builds the diagram with the fixture plugins; returns the error.
+std::string errorOf(const std::string& yaml, std::string& file) {
+  file = writeFile(scratchDir() / "case.yaml", yaml).string();
+  try {
+    Diagram::build(loadScenario(file), fixturePlugins());
+  } catch (const HostError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "scenario was accepted:\n" << yaml;
+  return "";
+}
+
+const std::string kExperiment = "experiment: {start: 0, stop: 1, step: 0.25}\n";
+
+TEST(ScenarioErrors, MissingKey) {
+  std::string file;
+  const std::string e = errorOf(
+      "experiment:\n"
+      "  start: 0\n"
+      "  stop: 1\n"
+      "components:\n"
+      "  - {name: a, kind: fixture.source}\n",
+      file);
+  EXPECT_THAT(e, HasSubstr(file + ":2: experiment: missing key 'step'"));
+}
+
+TEST(ScenarioErrors, MissingComponentKind) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - name: a\n"
+                                    "    parameters: {slope: 2}\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":3: component 'a': missing key 'kind'"));
+}
+
+TEST(ScenarioErrors, UnknownKind) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - {name: a, kind: fixture.source}\n"
+                                    "  - {name: b, kind: fixture.nope}\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":4: component 'b': unknown component kind 'fixture.nope'"));
+  EXPECT_THAT(e, HasSubstr("known kinds: fixture.source, fixture.gain"));
+}
+
+TEST(ScenarioErrors, UnknownVariableInConnection) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - {name: src, kind: fixture.source}\n"
+                                    "  - {name: g, kind: fixture.gain}\n"
+                                    "connections:\n"
+                                    "  - src.y0 -> g.u0\n"
+                                    "  - src.y1 -> g.nope\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":7: connection 'src.y1 -> g.nope': component 'g' (kind fixture.gain) has no "
+                                  "variable or port 'nope' (ports: in, out; inputs: u0, u1; outputs: y0, y1)"));
+}
+
+TEST(ScenarioErrors, UnknownComponentInConnection) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - {name: src, kind: fixture.source}\n"
+                                    "connections:\n"
+                                    "  - src.y0 -> nobody.u\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":5: connection 'src.y0 -> nobody.u': no component 'nobody' (components: src)"));
+}
+
+TEST(ScenarioErrors, PortWidthMismatch) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - {name: src, kind: fixture.source}\n"
+                                    "  - {name: i, kind: fixture.integrator}\n"
+                                    "connections:\n"
+                                    "  - src.out -> i.in\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":6: connection 'src.out -> i.in': width mismatch: 'src.out' has 2 element(s), "
+                                  "'i.in' has 1"));
+}
+
+TEST(ScenarioErrors, ConnectionMustRunFromOutputToInput) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - {name: g, kind: fixture.gain}\n"
+                                    "  - {name: i, kind: fixture.integrator}\n"
+                                    "connections:\n"
+                                    "  - g.u0 -> i.u\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":6: connection 'g.u0 -> i.u': 'g.u0' is an input; a connection must start at "
+                                  "an output"));
+}
+
+TEST(ScenarioErrors, InputConnectedTwice) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - {name: src, kind: fixture.source}\n"
+                                    "  - {name: i, kind: fixture.integrator}\n"
+                                    "connections:\n"
+                                    "  - src.y0 -> i.u\n"
+                                    "  - src.y1 -> i.u\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":7: connection 'src.y1 -> i.u': input 'i.u' is already connected at " + file + ":6"));
+}
+
+TEST(ScenarioErrors, DuplicateComponentName) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - name: a\n"
+                                    "    kind: fixture.source\n"
+                                    "  - name: a\n"
+                                    "    kind: fixture.gain\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":5: duplicate component name 'a' (first defined at " + file + ":3)"));
+}
+
+TEST(ScenarioErrors, FeedthroughCycleIsNamed) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - {name: g1, kind: fixture.gain}\n"
+                                    "  - {name: g2, kind: fixture.gain}\n"
+                                    "connections:\n"
+                                    "  - g1.out -> g2.in\n"
+                                    "  - g2.out -> g1.in\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr("algebraic loop: direct-feedthrough cycle"));
+  // The cycle may be reported from any of its elements; each hop must appear in signal direction.
+  for (const char* hop : {"g1.y0 -> g2.u0", "g2.u0 -> g2.y0", "g2.y0 -> g1.u0", "g1.u0 -> g1.y0"})
+    EXPECT_THAT(e, HasSubstr(hop));
+  EXPECT_THAT(e, HasSubstr(file + ":6"));
+  EXPECT_THAT(e, HasSubstr(file + ":7"));
+}
+
+TEST(ScenarioErrors, NonPositiveStep) {
+  std::string file;
+  const std::string e = errorOf(
+      "experiment:\n"
+      "  stop: 1\n"
+      "  step: 0\n"
+      "components:\n"
+      "  - {name: a, kind: fixture.source}\n",
+      file);
+  EXPECT_THAT(e, HasSubstr(file + ":3: experiment.step must be > 0, got 0"));
+}
+
+TEST(ScenarioErrors, StepThatDoesNotDivideTheSpan) {
+  std::string file;
+  const std::string e = errorOf(
+      "experiment:\n"
+      "  stop: 1\n"
+      "  step: 0.3\n"
+      "components:\n"
+      "  - {name: a, kind: fixture.source}\n",
+      file);
+  EXPECT_THAT(e, HasSubstr(file + ":3: experiment: stop - start = 1 s is not a whole number of steps of 0.29999"));
+}
+
+TEST(ScenarioErrors, BadYamlSyntax) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - {name: a, kind: fixture.source\n"
+                                    "connections: []\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":"));
+  EXPECT_THAT(e, HasSubstr("YAML syntax error"));
+}
+
+TEST(ScenarioErrors, MisspeltKeyIsNotIgnored) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - {name: a, kind: fixture.source}\n"
+                                    "recrod: [a.y0]\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":4: scenario: unknown key 'recrod'"));
+}
+
+TEST(ScenarioErrors, UnknownParameter) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - name: a\n"
+                                    "    kind: fixture.source\n"
+                                    "    parameters:\n"
+                                    "      slope: 2\n"
+                                    "      slop: 3\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":7: component 'a' (kind fixture.source): no parameter 'slop' (parameters: slope, "
+                                  "phase)"));
+}
+
+TEST(ScenarioErrors, OutputIsNoParameter) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - {name: a, kind: fixture.source, parameters: {y0: 1}}\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":3: component 'a' (kind fixture.source): 'y0' is an output"));
+}
+
+TEST(ScenarioErrors, DegreesOnlyForAngles) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - {name: a, kind: fixture.source, parameters: {slope_deg: 1}}\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":3: component 'a' (kind fixture.source): 'slope_deg' converts degrees to "
+                                  "radians, but 'slope' has unit '1'"));
+}
+
+TEST(ScenarioErrors, UnknownRecordedVariable) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - {name: a, kind: fixture.source}\n"
+                                    "record:\n"
+                                    "  - a.y0\n"
+                                    "  - a.y9\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":6: record 'a.y9': component 'a' (kind fixture.source) has no variable or port"));
+}
+
+TEST(ScenarioErrors, UnknownParameterSet) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - name: s\n"
+                                    "    kind: fixture.sets\n"
+                                    "    parameter_set: thesys\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":5: component 's' (kind fixture.sets): unknown parameter set 'thesys' (sets of "
+                                  "plugin 'host_fixture': default, thesis)"));
+}
+
+TEST(ScenarioErrors, ParameterSetForKindWithoutOne) {
+  std::string file;
+  const std::string e = errorOf(kExperiment +
+                                    "components:\n"
+                                    "  - {name: g, kind: fixture.gain, parameter_set: thesis}\n",
+                                file);
+  EXPECT_THAT(e, HasSubstr(file + ":3: component 'g' (kind fixture.gain): this kind has no 'parameter_set' parameter"));
+}
+
+TEST(ScenarioErrors, OverrideOfUnknownComponent) {
+  Scenario s = parseScenario(kExperiment + "components:\n  - {name: a, kind: fixture.source}\n", "x.yaml");
+  try {
+    applyOverride(s, "b.slope=2");
+    FAIL() << "override accepted";
+  } catch (const HostError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("--set b.slope=2: no component 'b' in x.yaml"));
+  }
+  EXPECT_THROW(applyOverride(s, "a.slope=two"), HostError);
+  EXPECT_THROW(applyOverride(s, "aslope=2"), HostError);
+}
+
+}  // namespace
+}  // namespace mechsim::host::test

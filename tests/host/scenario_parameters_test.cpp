@@ -1,0 +1,90 @@
+// Parameters reach the components: SI values, `_deg` keys, named parameter sets, input start values
+// and --set overrides.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "host_test_support.hpp"
+#include "mechsim/host/diagram.hpp"
+#include "mechsim/host/error.hpp"
+#include "mechsim/host/master.hpp"
+#include "mechsim/host/scenario.hpp"
+
+namespace mechsim::host::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+MemorySink run(Scenario s) {
+  Diagram d = Diagram::build(s, fixturePlugins());
+  MemorySink sink;
+  runDiagram(d, sink, {1, {}, {}});
+  return sink;
+}
+
+const std::string kExperiment = "experiment: {start: 0, stop: 1, step: 0.25}\n";
+
+TEST(ScenarioParameters, DegreesAreConvertedToRadians) {
+  // phase_deg: 90 is phase = pi/2, so y1 = sin(t + pi/2) = cos(t).
+  const MemorySink sink = run(parseScenario(kExperiment +
+                                                "components:\n"
+                                                "  - {name: a, kind: fixture.source, parameters: {phase_deg: 90}}\n",
+                                            "deg.yaml"));
+  const std::size_t y1 = sink.column("a.y1 [m]");
+  ASSERT_EQ(sink.rows.size(), 5u);
+  // 1e-15: sin(t + pi/2) against cos(t) differ by the rounding of pi/2 and of the sum only.
+  for (std::size_t k = 0; k < sink.rows.size(); ++k) EXPECT_NEAR(sink.rows[k][y1], std::cos(sink.times[k]), 1e-15);
+}
+
+TEST(ScenarioParameters, NamedParameterSetIsSelectedByIndex) {
+  const std::string yaml = kExperiment +
+                           "components:\n"
+                           "  - {name: s, kind: fixture.sets, parameter_set: thesis}\n";
+  // fixture.sets: gain = 1 for "default" (index 0), 2 for "thesis" (index 1); exact integers.
+  EXPECT_EQ(run(parseScenario(yaml, "sets.yaml")).rows[0][0], 2.0);
+  Scenario s = parseScenario(yaml, "sets.yaml");
+  applyOverride(s, "s.parameter_set=default");
+  EXPECT_EQ(run(s).rows[0][0], 1.0);
+}
+
+TEST(ScenarioParameters, OverrideReplacesTheFileValue) {
+  Scenario s = parseScenario(kExperiment +
+                                 "components:\n"
+                                 "  - {name: a, kind: fixture.source, parameters: {slope: 2}}\n"
+                                 "record: [a.y0]\n",
+                             "set.yaml");
+  applyOverride(s, "a.slope=-3.5");
+  const MemorySink sink = run(s);
+  // y0 = slope * t with t a multiple of 0.25: exact in binary floating point.
+  EXPECT_EQ(sink.rows.back()[0], -3.5);
+}
+
+TEST(ScenarioParameters, UnconnectedInputTakesItsStartValue) {
+  // x(t) = x0 + u t with explicit Euler is exact for constant u (binary fractions: exact sums).
+  const MemorySink sink = run(parseScenario(kExperiment +
+                                                "components:\n"
+                                                "  - {name: i, kind: fixture.integrator, parameters: {x0: 1, u: 0.5}}\n",
+                                            "input.yaml"));
+  EXPECT_EQ(sink.rows.front()[0], 1.0);
+  EXPECT_EQ(sink.rows.back()[0], 1.5);
+}
+
+TEST(ScenarioParameters, ConnectedInputCannotBeGivenAValue) {
+  const Scenario s = parseScenario(kExperiment +
+                                       "components:\n"
+                                       "  - {name: a, kind: fixture.source}\n"
+                                       "  - {name: i, kind: fixture.integrator, parameters: {u: 0.5}}\n"
+                                       "connections: [a.y0 -> i.u]\n",
+                                   "both.yaml");
+  try {
+    Diagram::build(s, fixturePlugins());
+    FAIL() << "accepted";
+  } catch (const HostError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("both.yaml:4: component 'i' (kind fixture.integrator): input 'u' is connected at "
+                                    "both.yaml:5"));
+  }
+}
+
+}  // namespace
+}  // namespace mechsim::host::test
