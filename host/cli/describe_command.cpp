@@ -29,6 +29,7 @@ void printTable(const std::vector<std::vector<std::string>>& rows) {
     std::string line;
     for (std::size_t c = 0; c < r.size(); ++c)
       line += c + 1 == r.size() ? r[c] : r[c] + std::string(width[c] - r[c].size() + 2, ' ');
+    line.erase(line.find_last_not_of(' ') + 1);  // an empty last column leaves no trailing blanks
     std::cout << "  " << line << "\n";
   }
 }

@@ -6,6 +6,9 @@ add_subdirectory(fixtures)
 
 set(sources plugin_loader_test.cpp scenario_errors_test.cpp scenario_parameters_test.cpp master_test.cpp
   step_pool_test.cpp plot_test.cpp cli_test.cpp)
+if(TARGET mechsim_plugin_blocks)
+  list(APPEND sources blocks_scenario_test.cpp)
+endif()
 mechsim_add_gtest(NAME host_tests SOURCES ${sources} LINK mechsim::host)
 add_dependencies(host_tests mechsim_host_fixtures mechsim)
 if(TARGET mechsim_plugin_blocks)

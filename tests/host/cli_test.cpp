@@ -128,7 +128,7 @@ TEST(Cli, DescribeShowsVariablesAndPorts) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("fixture.gain: out = k * in, direct feedthrough"));
   EXPECT_THAT(r.output, HasSubstr("causality"));
-  EXPECT_THAT(r.output, HasSubstr("y1    output     continuous   m     0      k * u1       u1"));
+  EXPECT_THAT(r.output, HasSubstr("y1    output     continuous   m     0      k * u1       u1\n"));
   EXPECT_THAT(r.output, HasSubstr("in    input      2      u0, u1"));
   const CommandResult unknown = runMechsim("describe fixture.nope" + kPlugins);
   EXPECT_EQ(unknown.exitCode, 1);
