@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "mechsim/core/error.hpp"
 #include "mechsim/core/rotations.hpp"
 #include "mechsim/rrrur3/chain_kinematics.hpp"
 #include "mechsim/rrrur3/inverse_kinematics.hpp"
@@ -28,6 +29,23 @@ inline double closureError(const ChainFrames& f, const PlatformPose& pose) {
 inline PlatformPose chainTipPose(const Model& model, int chain, const Vector6d& q) {
   const ChainFrames f = chainFrames(model.chain[chain], q);
   return {f.P, f.R17};
+}
+
+// A pose near the thesis workspace that every chain reaches on code 0 away from serial
+// singularities; q receives the IK solution.
+inline PlatformPose randomReachablePose(const Model& model, std::mt19937& rng, JointVector& q) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (;;) {
+    Vector6d task;
+    task << 0.07 * u(rng), 0.07 * u(rng), 0.195 + 0.055 * u(rng), M_PI * u(rng), 0.5 * u(rng), M_PI * u(rng);
+    const PlatformPose pose = poseFromTask(task);
+    try {
+      q = inverseKinematics(model, pose);
+      for (int i = 0; i < kChains; ++i) requireSerialRegular(i, q.segment<6>(6 * i), 0);
+      return pose;
+    } catch (const core::ModelError&) {
+    }
+  }
 }
 
 inline double wrappedDistance(const Vector6d& a, const Vector6d& b) {

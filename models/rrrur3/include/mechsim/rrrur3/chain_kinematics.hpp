@@ -5,6 +5,7 @@
 // Joint j (0-based) = θ54, θ76, θ98, θ1110, θ1211, θ1413. The body moved by joint j is body 1, 2,
 // 3, the U cross, body 4 and the platform (frame 5, 7, 9, 11, 12, 17).
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 
 #include "mechsim/rrrur3/model.hpp"
