@@ -1,4 +1,5 @@
 // Slider-crank kinematics: closed-form IK (triangle O-A-B), FK from the crank angle, constraints.
+#include <Eigen/LU>
 #include <cmath>
 #include <string>
 

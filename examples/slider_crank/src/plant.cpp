@@ -48,7 +48,9 @@ class Plant final : public SliderCrankComponent {
     dae_.emplace(*model_);
     mechsim::core::DaeOptions options;
     options.relativeTolerance = tolerance_;
-    options.absoluteTolerance = 1e-2 * tolerance_;
+    // atol far below rtol makes IDA's first step after each restart so small (~1e-11 s) that the
+    // index-2 Newton matrix is numerically singular; positions and velocities are O(1) here.
+    options.absoluteTolerance = tolerance_;
     ida_ = std::make_unique<mechsim::core::DaeIntegrator>(
         dae_->size(),
         [this](double t, mechsim::core::ConstVectorRef y, mechsim::core::ConstVectorRef yp, mechsim::core::VectorRef r) {

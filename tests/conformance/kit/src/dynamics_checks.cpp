@@ -134,7 +134,10 @@ Finding checkConstraintDrift(const MechanismFactory& make) {
       r = out;
     };
     try {
-      core::DaeIntegrator ida(dae->size(), residual, dae->differentialIds());
+      core::DaeOptions options;
+      // IDA's own first-step estimate can be ~1e-11 s, where an index-2 Newton matrix is singular.
+      options.initialStepSize = 1e-3 * kDriftDuration / kDriftSteps;
+      core::DaeIntegrator ida(dae->size(), residual, dae->differentialIds(), options);
       ida.reinitialize(0.0, y, yp);
       for (int k = 1; k <= kDriftSteps; ++k) {
         const double t = kDriftDuration * k / kDriftSteps;
