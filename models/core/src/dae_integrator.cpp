@@ -6,6 +6,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <cstdlib>
 #include <sstream>
 
 namespace mechsim::core {
@@ -29,6 +30,7 @@ struct DaeIntegrator::Impl {
   DaeJacobianFunction jacobian;
   Eigen::MatrixXd jacobianScratch;
   std::string callbackError;  // an exception message raised inside a callback
+  double callbackTime = 0.0;  // the time at which that callback was evaluated
   std::string idaMessage;     // the last message IDA reported
 
   ~Impl() {
@@ -49,7 +51,7 @@ struct DaeIntegrator::Impl {
     } catch (const RecoverableResidualError&) {
       return 1;
     } catch (const std::exception& e) {
-      self->callbackError = e.what();
+      self->recordCallbackError("the residual", t, e);
       return -1;
     }
   }
@@ -66,9 +68,19 @@ struct DaeIntegrator::Impl {
     } catch (const RecoverableResidualError&) {
       return 1;
     } catch (const std::exception& e) {
-      self->callbackError = e.what();
+      self->recordCallbackError("the Jacobian", t, e);
       return -1;
     }
+  }
+
+  // Keeps the first unrecoverable callback failure: IDA reports it later, at its last good time.
+  void recordCallbackError(const char* what, double t, const std::exception& e) {
+    if (!callbackError.empty()) return;
+    std::ostringstream os;
+    os.precision(10);
+    os << what << " failed at t = " << t << " s: " << e.what();
+    callbackError = os.str();
+    callbackTime = t;
   }
 
   static void errorHandler(int, const char* module, const char* function, char* message, void* data) {
@@ -81,12 +93,16 @@ struct DaeIntegrator::Impl {
     if (flag >= 0) return;
     std::ostringstream os;
     os.precision(10);
-    os << call << " failed at t = " << t << " s with " << IDAGetReturnFlagName(flag);
-    if (!callbackError.empty()) os << "; the model reported: " << callbackError;
+    char* flagName = IDAGetReturnFlagName(flag);  // allocated by SUNDIALS
+    os << call << " failed at t = " << t << " s with " << flagName;
+    free(flagName);
+    // A failing model callback is the cause; its own time is the one worth reporting.
+    const double failureTime = callbackError.empty() ? t : callbackTime;
+    if (!callbackError.empty()) os << "; " << callbackError;
     else if (!idaMessage.empty()) os << " (" << idaMessage << ")";
     callbackError.clear();
     idaMessage.clear();
-    throw DaeError(os.str(), t);
+    throw DaeError(os.str(), failureTime);
   }
 };
 

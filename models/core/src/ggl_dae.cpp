@@ -46,24 +46,30 @@ Eigen::VectorXd GglDae::differentialIds() const {
   return ids;
 }
 
+Eigen::VectorXd GglDae::absoluteTolerances(double state, double multipliers) const {
+  Eigen::VectorXd tolerances = Eigen::VectorXd::Constant(size(), multipliers);
+  tolerances.head(nq_ + nv_).setConstant(state);
+  return tolerances;
+}
+
 void GglDae::residual(double t, ConstVectorRef y, ConstVectorRef yp, ConstVectorRef u, VectorRef r) const {
   const auto q = y.segment(0, nq_);
   const auto v = y.segment(nq_, nv_);
   const auto lambda = y.segment(nq_ + nv_, nc_);
   const auto mu = y.segment(nq_ + nv_ + nc_, nc_);
-  Eigen::MatrixXd phiQ, J;
-  system_.constraintJacobians(q, phiQ, J);
+  system_.constraintJacobians(q, phiQ_, J_);
 
   auto rq = r.segment(0, nq_);
   system_.positionRate(q, v, rq);
-  rq = yp.segment(0, nq_) - rq + phiQ.transpose() * mu;
+  rq = yp.segment(0, nq_) - rq;
+  rq.noalias() += phiQ_.transpose() * mu;
 
   auto rv = r.segment(nq_, nv_);
   system_.motionResidual(t, q, v, yp.segment(nq_, nv_), u, rv);
-  rv -= J.transpose() * lambda;
+  rv.noalias() -= J_.transpose() * lambda;
 
   system_.constraints(q, r.segment(nq_ + nv_, nc_));
-  r.segment(nq_ + nv_ + nc_, nc_) = J * v;
+  r.segment(nq_ + nv_ + nc_, nc_).noalias() = J_ * v;
 }
 
 void GglDae::accelerations(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u,

@@ -45,12 +45,19 @@ class ConstrainedSystem {
   virtual double energy(ConstVectorRef q, ConstVectorRef v) const = 0;
 };
 
+// Holds scratch space for the residual (the hot path of IDA), so use one GglDae per integrator
+// and thread.
 class GglDae {
  public:
   explicit GglDae(const ConstrainedSystem& system);
 
   int size() const noexcept { return nq_ + nv_ + 2 * nc_; }
   Eigen::VectorXd differentialIds() const;
+  // Absolute tolerances for DaeOptions::absoluteTolerances: `state` for q and v, `multipliers` for
+  // λ and μ. The multipliers are outside the error test but inside IDA's Newton convergence test,
+  // where their corrections carry rounding of order eps/h² (index 2); a tight tolerance on them
+  // makes the corrector fail at small steps, so give them a loose one (e.g. 1 in their units).
+  Eigen::VectorXd absoluteTolerances(double state, double multipliers) const;
   // F(t, y, y') with inputs u held.
   void residual(double t, ConstVectorRef y, ConstVectorRef yp, ConstVectorRef u, VectorRef r) const;
 
@@ -75,6 +82,7 @@ class GglDae {
  private:
   const ConstrainedSystem& system_;
   int nq_, nv_, nc_;
+  mutable Eigen::MatrixXd phiQ_, J_;  // residual scratch, sized on first use
 };
 
 }  // namespace mechsim::core

@@ -1,0 +1,169 @@
+// The integrator proof: a planar pendulum in Cartesian coordinates (x, y, rod constraint) as a
+// ConstrainedSystem, integrated in GGL index-2 form by IDA over 10 s, against the exact period
+// 4 √(L/g) K(sin(θ0/2)), energy conservation and the constraints.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "mechsim/core/dae_integrator.hpp"
+#include "mechsim/core/ggl_dae.hpp"
+
+namespace mechsim::core {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// q = v = (x, y), y up, pivot at the origin. Φ = ½ (x² + y² − L²), so Φ_q = J = (x, y) and
+// J̇ v = |v|². massMatrix and jacobianRateTimesVelocity keep the base-class defaults, so that the
+// integration also exercises them (they are checked against the closed forms below).
+class CartesianPendulum : public ConstrainedSystem {
+ public:
+  CartesianPendulum(double mass, double length, double gravity) : m_(mass), L_(length), g_(gravity) {}
+  int positionSize() const override { return 2; }
+  int velocitySize() const override { return 2; }
+  int constraintSize() const override { return 1; }
+  int inputSize() const override { return 0; }
+  void positionRate(ConstVectorRef, ConstVectorRef v, VectorRef qdot) const override { qdot = v; }
+  void constraints(ConstVectorRef q, VectorRef phi) const override { phi[0] = 0.5 * (q.squaredNorm() - L_ * L_); }
+  void constraintJacobians(ConstVectorRef q, Eigen::MatrixXd& phiQ, Eigen::MatrixXd& J) const override {
+    phiQ = q.transpose();
+    J = phiQ;
+  }
+  void motionResidual(double, ConstVectorRef, ConstVectorRef, ConstVectorRef vdot, ConstVectorRef,
+                      VectorRef r) const override {
+    r = m_ * vdot;
+    r[1] += m_ * g_;
+  }
+  double energy(ConstVectorRef q, ConstVectorRef v) const override { return 0.5 * m_ * v.squaredNorm() + m_ * g_ * q[1]; }
+
+  double m_, L_, g_;
+};
+
+// Complete elliptic integral of the first kind by the arithmetic-geometric mean:
+// K(k) = π / (2 AGM(1, √(1 − k²))), quadratically convergent.
+double ellipticK(double k) {
+  double a = 1.0, b = std::sqrt(1.0 - k * k);
+  while (std::abs(a - b) > 1e-16 * a) {
+    const double next = 0.5 * (a + b);
+    b = std::sqrt(a * b);
+    a = next;
+  }
+  return kPi / (2.0 * a);
+}
+
+// Zero of the cubic Hermite interpolant of x between (t0, x0, ẋ0) and (t1, x1, ẋ1), by bisection.
+// Interpolation error ≤ Δ⁴/384 max|x''''| ≈ 3e-9 m for Δ = 0.01 s here, i.e. < 1e-9 s in time.
+double hermiteZero(double t0, double x0, double d0, double t1, double x1, double d1) {
+  const double h = t1 - t0;
+  const auto x = [&](double t) {
+    const double s = (t - t0) / h, s2 = s * s, s3 = s2 * s;
+    return (2 * s3 - 3 * s2 + 1) * x0 + (s3 - 2 * s2 + s) * h * d0 + (-2 * s3 + 3 * s2) * x1 + (s3 - s2) * h * d1;
+  };
+  double lo = t0, hi = t1;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    ((x(mid) > 0) == (x0 > 0) ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+struct PendulumRun {
+  std::vector<double> crossings;  // times where x = 0
+  double maxConstraintResidual = 0.0, maxRelativeEnergyDrift = 0.0, maxRelativeTensionError = 0.0;
+  DaeStatistics statistics;
+};
+
+constexpr double kMass = 1.3, kLength = 0.8, kGravity = 9.81, kTheta0 = 2.5;
+
+PendulumRun runPendulum() {
+  const CartesianPendulum pendulum(kMass, kLength, kGravity);
+  const GglDae dae(pendulum);
+  const Eigen::VectorXd u;  // no inputs
+  DaeOptions options;
+  options.relativeTolerance = 1e-10;
+  options.absoluteTolerances = dae.absoluteTolerances(1e-12, 1.0);
+  DaeIntegrator integrator(
+      dae.size(), [&](double t, ConstVectorRef y, ConstVectorRef yp, VectorRef r) { dae.residual(t, y, yp, u, r); },
+      dae.differentialIds(), options);
+
+  // At rest at θ0 from the downward vertical: consistent by construction (Φ = 0, J v = 0).
+  const Eigen::Vector2d q0(kLength * std::sin(kTheta0), -kLength * std::cos(kTheta0));
+  Eigen::VectorXd y0, yp0;
+  dae.consistentValues(0.0, q0, Eigen::Vector2d::Zero(), u, y0, yp0);
+  integrator.reinitialize(0.0, y0, yp0);
+
+  PendulumRun run;
+  const double e0 = dae.energy(y0);
+  const double dt = 0.01;
+  double tPrev = 0.0, xPrev = y0[0], xdotPrev = y0[2];
+  for (int k = 1; k <= 1000; ++k) {
+    const double t = k * dt;
+    integrator.advanceTo(t);
+    const Eigen::VectorXd& y = integrator.y();
+    run.maxConstraintResidual = std::max(run.maxConstraintResidual, dae.constraintResidual(y));
+    run.maxRelativeEnergyDrift = std::max(run.maxRelativeEnergyDrift, std::abs(dae.energy(y) - e0) / std::abs(e0));
+    // Rod tension from the radial balance, m |v|²/L + m g cos θ with cos θ = −y/L; the multiplier of
+    // Φ = ½(r² − L²) is λ = −tension / L.
+    const double tension = kMass * (y.segment(2, 2).squaredNorm() - kGravity * y[1]) / kLength;
+    run.maxRelativeTensionError =
+        std::max(run.maxRelativeTensionError, std::abs(y[4] + tension / kLength) / (kMass * kGravity / kLength));
+    if ((y[0] > 0) != (xPrev > 0)) run.crossings.push_back(hermiteZero(tPrev, xPrev, xdotPrev, t, y[0], y[2]));
+    tPrev = t, xPrev = y[0], xdotPrev = y[2];
+  }
+  run.statistics = integrator.statistics();
+  return run;
+}
+
+TEST(CartesianPendulum, BaseClassDefaultsMatchClosedForms) {
+  const CartesianPendulum pendulum(kMass, kLength, kGravity);
+  const Eigen::Vector2d q(0.3, -0.74), v(1.7, 0.9);
+  Eigen::MatrixXd M;
+  pendulum.massMatrix(q, M);
+  // motionResidual is affine in v̇, so the default's differences are exact up to rounding of m g.
+  EXPECT_LT((M - kMass * Eigen::Matrix2d::Identity()).cwiseAbs().maxCoeff(), 1e-14);
+  Eigen::VectorXd jdotV(1);
+  pendulum.jacobianRateTimesVelocity(q, v, jdotV);
+  // J is linear in q, so the central difference has no truncation error; rounding ~ eps |J| / ε.
+  EXPECT_NEAR(jdotV[0], v.squaredNorm(), 1e-9);
+}
+
+TEST(CartesianPendulum, AccelerationsAtRestAreGravityAlongTheTangent) {
+  const CartesianPendulum pendulum(kMass, kLength, kGravity);
+  const GglDae dae(pendulum);
+  const Eigen::Vector2d q(kLength * std::sin(kTheta0), -kLength * std::cos(kTheta0));
+  Eigen::VectorXd vdot, lambda;
+  dae.accelerations(0.0, q, Eigen::Vector2d::Zero(), Eigen::VectorXd(), vdot, lambda);
+  // At rest: tangential acceleration g sin θ0 along (−cos θ0, −sin θ0); the radial balance
+  // 0 = −m g y + L² λ gives λ = −m g cos θ0 / L.
+  const Eigen::Vector2d expected = kGravity * std::sin(kTheta0) * Eigen::Vector2d(-std::cos(kTheta0), -std::sin(kTheta0));
+  EXPECT_LT((vdot - expected).cwiseAbs().maxCoeff(), 1e-13);  // a 3×3 LU solve of O(10) values
+  EXPECT_NEAR(lambda[0], -kMass * kGravity * std::cos(kTheta0) / kLength, 1e-13);
+}
+
+TEST(CartesianPendulum, LargeSwingOverTenSecondsMatchesTheExactPeriod) {
+  const PendulumRun run = runPendulum();
+  const double exactPeriod = 4.0 * std::sqrt(kLength / kGravity) * ellipticK(std::sin(kTheta0 / 2));
+  // Acceptance figures of the issue (over 10 s).
+  EXPECT_LT(run.maxConstraintResidual, 1e-8);
+  EXPECT_LT(run.maxRelativeEnergyDrift, 1e-6);
+  ASSERT_GE(run.crossings.size(), 4u) << "expected a crossing every half period (" << exactPeriod / 2 << " s)";
+  // Consecutive crossings of x = 0 are half a period apart; the first is a quarter period in.
+  EXPECT_NEAR(run.crossings.front(), exactPeriod / 4, 1e-6 * exactPeriod);
+  for (std::size_t i = 2; i < run.crossings.size(); ++i) {
+    const double period = run.crossings[i] - run.crossings[i - 2];
+    EXPECT_NEAR(period / exactPeriod, 1.0, 1e-6) << "period ending at crossing " << i;
+  }
+  // λ is outside the error test and its Newton tolerance is loose (absoluteTolerances(·, 1.0)), so it
+  // is only held to 1e-5 of m g / L (measured: 4e-6): enough to show it is the physical tension.
+  EXPECT_LT(run.maxRelativeTensionError, 1e-5);
+  std::printf("pendulum: period %.12f s (exact %.12f), constraint %.3g, energy drift %.3g, tension %.3g, "
+              "steps %ld, residuals %ld, jacobians %ld\n",
+              (run.crossings.back() - run.crossings.front()) / (0.5 * (run.crossings.size() - 1)), exactPeriod,
+              run.maxConstraintResidual, run.maxRelativeEnergyDrift, run.maxRelativeTensionError, run.statistics.steps,
+              run.statistics.residualEvaluations, run.statistics.jacobianEvaluations);
+}
+
+}  // namespace
+}  // namespace mechsim::core
