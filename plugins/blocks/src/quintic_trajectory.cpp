@@ -16,11 +16,12 @@ constexpr const char* kAxes[3] = {"x", "y", "z"};
 }  // namespace
 
 QuinticTrajectory::QuinticTrajectory() : ComponentBase(kKind, kDescription) {
-  for (int k = 0; k < 6; ++k) {
-    const std::string c = kChannels[k], unit = kChannelUnits[k];
-    addParameter("start." + c, &start_[k], unit, "start pose, channel " + c);
-    addParameter("end." + c, &end_[k], unit, "end pose, channel " + c);
-  }
+  for (int k = 0; k < 6; ++k)
+    addParameter(std::string("start.") + kChannels[k], &start_[k], kChannelUnits[k],
+                 std::string("start pose, channel ") + kChannels[k]);
+  for (int k = 0; k < 6; ++k)
+    addParameter(std::string("end.") + kChannels[k], &end_[k], kChannelUnits[k],
+                 std::string("end pose, channel ") + kChannels[k]);
   addParameter("start_time", &startTime_, "s", "time at which the motion starts");
   addParameter("duration", &duration_, "s", "duration of the motion (> 0)");
 
