@@ -44,13 +44,13 @@ ClosureVector closureBias(const std::array<ChainFrames, kChains>& f, const Joint
   return gamma;
 }
 
-JointVector openChainInverseDynamics(const Model& model, const std::array<ChainFrames, kChains>& frames,
-                                     const JointVector& qd, const JointVector& qdd, const Vector6d& fe,
-                                     const PlatformShares& shares) {
+JointVector openChainInverseDynamics(const OpenChainDynamics& chains, const std::array<ChainFrames, kChains>& frames,
+                                     const JointVector& q, const JointVector& qd, const JointVector& qdd,
+                                     const Vector6d& fe) {
   JointVector id;
   for (int i = 0; i < kChains; ++i)
-    id.segment<6>(6 * i) =
-        chainInverseDynamics(model, i, frames[i], qd.segment<6>(6 * i), qdd.segment<6>(6 * i), fe, shares[i]);
+    id.segment<6>(6 * i) = chains.inverseDynamics(i, frames[i], q.segment<6>(6 * i), qd.segment<6>(6 * i),
+                                                  qdd.segment<6>(6 * i), fe);
   return id;
 }
 
@@ -63,8 +63,8 @@ Eigen::Matrix<double, 6, kChains * kChainJoints> actuationMatrix() {
   return S;
 }
 
-MultiplierSolution solveMultiplierForm(const Model& model, const JointVector& q, const JointVector& qd,
-                                       const JointVector& qdd, const Vector6d& fe, const PlatformShares& shares) {
+MultiplierSolution solveMultiplierForm(const Model& model, const OpenChainDynamics& chains, const JointVector& q,
+                                       const JointVector& qd, const JointVector& qdd, const Vector6d& fe) {
   if (!q.allFinite() || !qd.allFinite() || !qdd.allFinite() || !fe.allFinite())
     throw core::InvalidInputError("rrrur3 multiplier-form dynamics: non-finite input");
   const auto frames = allFrames(model, q);
@@ -74,7 +74,7 @@ MultiplierSolution solveMultiplierForm(const Model& model, const JointVector& q,
   const Eigen::PartialPivLU<Eigen::Matrix<double, 18, 18>> lu(A);
   const double rcond = lu.rcond();
   if (!(rcond >= kParallelRcondMultiplier)) throw ParallelSingular("multiplier form [S^T | G^T]", rcond);
-  const Eigen::Matrix<double, 18, 1> x = lu.solve(openChainInverseDynamics(model, frames, qd, qdd, fe, shares));
+  const Eigen::Matrix<double, 18, 1> x = lu.solve(openChainInverseDynamics(chains, frames, q, qd, qdd, fe));
   return {x.head<6>(), x.tail<12>()};
 }
 

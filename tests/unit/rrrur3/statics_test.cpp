@@ -43,7 +43,7 @@ void expectAllFormsAgree(const Model& model, const RandomState& s, const Vector6
   const NewtonEulerSolution& full = inverseDynamics(model, solver, s.q, s.qd, s.qdd, fe);
   const MechanismLoads loads = computeLoads(model, s.q, s.qd, s.qdd, fe);
   const ReducedSolution reduced = solveReduced(loads);
-  const MultiplierSolution multiplier = solveMultiplierForm(model, s.q, s.qd, s.qdd, fe);
+  const MultiplierSolution multiplier = solveMultiplierForm(model, OpenChainDynamics(model), s.q, s.qd, s.qdd, fe);
   // Random poses include ones close to type-II singularities where torques reach 1e3 N·m and
   // every formulation amplifies round-off alike, so the 1e-10 N·m bound scales with the largest
   // value (it is absolute wherever torques are below 1 N·m, as on the thesis path).

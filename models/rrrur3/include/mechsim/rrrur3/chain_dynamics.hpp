@@ -1,11 +1,15 @@
 #pragma once
-// Each chain as an open serial chain carrying a share of the platform (spec §8.1): the three
-// frame-17 copies coincide on the constraint manifold, so the shares add up to the real platform
-// and M(q) = blkdiag(M_1, M_2, M_3).
+// Each chain as an open serial chain carrying a share of the platform (spec §8.1), as a core
+// KinematicTree: the three frame-17 copies coincide on the constraint manifold, so the shares add
+// up to the real platform and M(q) = blkdiag(M_1, M_2, M_3).
 //
-// ID_i(q, q̇, q̈) = M_i q̈ + c_i − Q_i is a recursive Newton–Euler pass (§7.1 forward, jointTorques
-// backward) with gravity and the chain's share of F_e as the applied loads.
-#include "mechsim/rrrur3/body_loads.hpp"
+// ID_i(q, q̇, q̈) = M_i q̈ + c_i − Q_i comes from core::rnea with gravity and the chain's share of
+// F_e; M_i from core::crba.
+#include <optional>
+#include <vector>
+
+#include "mechsim/core/kinematic_tree.hpp"
+#include "mechsim/rrrur3/chain_kinematics.hpp"
 
 namespace mechsim::rrrur3 {
 
@@ -13,11 +17,26 @@ namespace mechsim::rrrur3 {
 using PlatformShares = std::array<double, kChains>;
 inline constexpr PlatformShares kEqualShares = {1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0};
 
-Vector6d chainInverseDynamics(const Model& model, int chain, const ChainFrames& frames, const Vector6d& qd,
-                              const Vector6d& qdd, const Vector6d& fe, double share);
-// M_i column k = ID_i(q, 0, e_k) − ID_i(q, 0, 0).
-Matrix6d chainMassMatrix(const Model& model, int chain, const ChainFrames& frames, double share);
-// Kinetic and potential (−Σ m g0·r_G) energy of the chain's links and platform share.
-double chainEnergy(const Model& model, int chain, const ChainFrames& frames, const Vector6d& qd, double share);
+// Holds the trees (model) and their scratch (data): use one instance per thread.
+class OpenChainDynamics {
+ public:
+  explicit OpenChainDynamics(const Model& model, const PlatformShares& shares = kEqualShares);
+
+  // M_i q̈ + c_i − Q_i; `frames` is chainFrames(q) (it places F_e at P and, by default, in frame 17).
+  Vector6d inverseDynamics(int chain, const ChainFrames& frames, const Vector6d& q, const Vector6d& qd,
+                           const Vector6d& qdd, const Vector6d& fe) const;
+  Matrix6d massMatrix(int chain, const Vector6d& q) const;
+  // Kinetic + potential (−Σ m g0·r_G) energy of the chain's links and platform share.
+  double energy(int chain, const Vector6d& q, const Vector6d& qd) const;
+  const PlatformShares& shares() const noexcept { return shares_; }
+
+ private:
+  const Model& model_;
+  PlatformShares shares_;
+  std::array<core::KinematicTree, kChains> trees_;
+  mutable std::vector<core::TreeData> data_;
+  mutable Eigen::VectorXd q_, v_, a_;     // rnea takes dynamic vectors: reuse these, no allocation
+  mutable std::vector<core::Vector6d> fext_;
+};
 
 }  // namespace mechsim::rrrur3

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 
 #include "mechsim/rrrur3/chain_dynamics.hpp"
+#include "mechsim/rrrur3/inverse_kinematics.hpp"
 
 namespace mechsim::rrrur3 {
 
@@ -22,18 +23,17 @@ ClosureVector closureBias(const std::array<ChainFrames, kChains>& frames, const 
 std::array<ChainFrames, kChains> allFrames(const Model& model, const JointVector& q);
 
 // ID of all chains stacked: M q̈ + c − Q (18).
-JointVector openChainInverseDynamics(const Model& model, const std::array<ChainFrames, kChains>& frames,
-                                     const JointVector& qd, const JointVector& qdd, const Vector6d& fe,
-                                     const PlatformShares& shares = kEqualShares);
+JointVector openChainInverseDynamics(const OpenChainDynamics& chains, const std::array<ChainFrames, kChains>& frames,
+                                     const JointVector& q, const JointVector& qd, const JointVector& qdd,
+                                     const Vector6d& fe);
 
 struct MultiplierSolution {
   Vector6d tau;          // (τ76, τ98) per chain
   ClosureVector lambda;  // λ_2, λ_3: wrench [force; moment about P] (world) on the tips of chains 2, 3
 };
 // Throws ParallelSingular if [Sᵀ | Gᵀ] is singular.
-MultiplierSolution solveMultiplierForm(const Model& model, const JointVector& q, const JointVector& qd,
-                                       const JointVector& qdd, const Vector6d& fe,
-                                       const PlatformShares& shares = kEqualShares);
+MultiplierSolution solveMultiplierForm(const Model& model, const OpenChainDynamics& chains, const JointVector& q,
+                                       const JointVector& qd, const JointVector& qdd, const Vector6d& fe);
 
 // Actuation matrix S (6 × 18): τ enters rows 6i + 1 and 6i + 2 of the joint equations.
 Eigen::Matrix<double, 6, kChains * kChainJoints> actuationMatrix();

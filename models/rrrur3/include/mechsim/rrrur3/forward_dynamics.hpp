@@ -1,0 +1,102 @@
+#pragma once
+// Forward dynamics (spec §8): the 18 joint coordinates of the three open chains with platform
+// shares, closed by 12 loop constraints, as a core::ConstrainedSystem for the GGL index-2 DAE;
+// and Plant, which integrates it with core::DaeIntegrator from consistent initial values (§8.5).
+#include <memory>
+
+#include "mechsim/core/dae_integrator.hpp"
+#include "mechsim/core/ggl_dae.hpp"
+#include "mechsim/rrrur3/closed_loop.hpp"
+
+namespace mechsim::rrrur3 {
+
+// y = (q, v, λ, μ) ∈ R⁶⁰; inputs u = (τ76, τ98) per chain; F_e is held as a parameter.
+// Not thread-safe (frame cache and tree scratch): one instance per integrator and thread.
+class ClosedLoopSystem final : public core::ConstrainedSystem {
+ public:
+  explicit ClosedLoopSystem(const Model& model, const PlatformShares& shares = kEqualShares);
+  void setExternalLoad(const Vector6d& fe) { fe_ = fe; }
+  const Vector6d& externalLoad() const noexcept { return fe_; }
+
+  int positionSize() const override { return kChains * kChainJoints; }
+  int velocitySize() const override { return kChains * kChainJoints; }
+  int constraintSize() const override { return kConstraints; }
+  int inputSize() const override { return 6; }
+  void positionRate(core::ConstVectorRef q, core::ConstVectorRef v, core::VectorRef qdot) const override;
+  void constraints(core::ConstVectorRef q, core::VectorRef phi) const override;
+  void constraintJacobians(core::ConstVectorRef q, Eigen::MatrixXd& phiQ, Eigen::MatrixXd& J) const override;
+  void motionResidual(double t, core::ConstVectorRef q, core::ConstVectorRef v, core::ConstVectorRef vdot,
+                      core::ConstVectorRef u, core::VectorRef r) const override;
+  void massMatrix(core::ConstVectorRef q, Eigen::MatrixXd& M) const override;
+  void jacobianRateTimesVelocity(core::ConstVectorRef q, core::ConstVectorRef v, core::VectorRef jdotV) const override;
+  double energy(core::ConstVectorRef q, core::ConstVectorRef v) const override;
+
+  // Platform pose of chain 1's tip.
+  PlatformPose platformPose(core::ConstVectorRef q) const;
+
+ private:
+  const std::array<ChainFrames, kChains>& framesAt(core::ConstVectorRef q) const;
+
+  const Model& model_;
+  OpenChainDynamics chains_;
+  Vector6d fe_ = Vector6d::Zero();
+  mutable JointVector cachedQ_ = JointVector::Constant(NAN);
+  mutable std::array<ChainFrames, kChains> cachedFrames_;
+};
+
+// Instantaneous forward dynamics: q̈ (and λ) at a consistent (q, q̇) under τ. Throws
+// ParallelSingular at a type-II singularity (reduced matrix rcond < 1e-12).
+JointVector forwardAccelerations(const Model& model, const ClosedLoopSystem& system, const JointVector& q,
+                                 const JointVector& qd, const Vector6d& tau, ClosureVector* lambda = nullptr);
+
+struct PlantOptions {
+  double relativeTolerance = 1e-8;   // §8.4
+  double positionTolerance = 1e-10;  // rad
+  double velocityTolerance = 1e-8;   // rad/s
+  double multiplierTolerance = 1.0;  // outside the error test; loose so the Newton test ignores eps/h² noise
+  double maxStepSize = 0.0;  // 0: the communication step
+};
+
+// Integrates the DAE. Every step() restarts IDA from the current (q, v) with consistent values
+// (§8.4: inputs change at communication points), so the state is (t, q, v) alone and a restored
+// state continues bit-identically.
+class Plant {
+ public:
+  Plant(const Model& model, PlantOptions options = {}, const PlatformShares& shares = kEqualShares);
+  ~Plant();
+
+  // (q, v) must be an IK solution. Throws ModelError if the consistent residual exceeds 1e-10.
+  void initialize(double t0, const JointVector& q, const JointVector& v, const Vector6d& fe);
+  // Advances from time() to time() + h with τ held; throws core::DaeError on failure.
+  void step(double h, const Vector6d& tau);
+  // Continues the integration without restarting IDA (for one long run under a fixed τ).
+  void advanceTo(double t, const Vector6d& tau);
+
+  double time() const noexcept { return t_; }
+  const JointVector& q() const noexcept { return q_; }
+  const JointVector& v() const noexcept { return v_; }
+  // ‖F(t, y, y')‖∞ at the last consistent initialisation.
+  double initialResidual() const noexcept { return initialResidual_; }
+  double constraintResidual() const;
+  double energy() const;
+  PlatformPose platformPose() const { return system_.platformPose(q_); }
+  // Restores (t, q, v) saved from time(), q(), v().
+  void restore(double t, const JointVector& q, const JointVector& v);
+  const ClosedLoopSystem& system() const noexcept { return system_; }
+  ClosedLoopSystem& system() noexcept { return system_; }
+
+ private:
+  void restart(const Vector6d& tau);
+
+  const Model& model_;
+  PlantOptions options_;
+  ClosedLoopSystem system_;
+  core::GglDae dae_;
+  std::unique_ptr<core::DaeIntegrator> integrator_;
+  Vector6d tau_ = Vector6d::Zero();
+  double t_ = 0.0, initialResidual_ = 0.0;
+  JointVector q_ = JointVector::Zero(), v_ = JointVector::Zero();
+  bool running_ = false;  // integrator_ holds a live IDA run from (t_, q_, v_) under tau_
+};
+
+}  // namespace mechsim::rrrur3
