@@ -1,0 +1,105 @@
+#include "mechsim/rus6/simulation.hpp"
+
+#include <sstream>
+
+namespace mechsim::rus6 {
+
+namespace {
+
+using System = ForwardDynamicsSystem;
+constexpr int nq = System::kPositions, nv = System::kVelocities, nc = System::kConstraints;
+constexpr double kInitialResidualLimit = 1e-10;  // §7.5 step 4
+
+}  // namespace
+
+ForwardSimulation::ForwardSimulation(const Model& model, ToolLoad load, TorqueFunction torque, SimulationOptions o)
+    : system_(model, load), dae_(system_), torque_(std::move(torque)) {
+  core::DaeOptions options;
+  options.relativeTolerance = o.relativeTolerance;
+  options.absoluteTolerances.resize(kSize);
+  options.absoluteTolerances << Eigen::VectorXd::Constant(nq, o.positionTolerance),
+      Eigen::VectorXd::Constant(nv, o.velocityTolerance), Eigen::VectorXd::Constant(nc, o.forceMultiplierTolerance),
+      Eigen::VectorXd::Constant(nc, o.driftMultiplierTolerance), o.positionTolerance;
+  options.maxStepSize = o.maxStepSize;
+  options.initialStepSize = o.initialStepSize;
+  Eigen::VectorXd ids(kSize);
+  ids << dae_.differentialIds(), 1.0;
+  integrator_ = std::make_unique<core::DaeIntegrator>(
+      kSize, [this](double t, core::ConstVectorRef y, core::ConstVectorRef yp, core::VectorRef r) { residual(t, y, yp, r); },
+      ids, options);
+}
+
+ForwardSimulation::~ForwardSimulation() = default;
+
+void ForwardSimulation::residual(double t, core::ConstVectorRef y, core::ConstVectorRef yp, core::VectorRef r) const {
+  const Vector6d u = torque_(t, y.head(nq), y.segment(nq, nv));
+  dae_.residual(t, y.head(kDaeSize), yp.head(kDaeSize), u, r.head(kDaeSize));
+  r[kWork] = yp[kWork] - system_.inputPower(y.head(nq), y.segment(nq, nv), u);
+}
+
+void ForwardSimulation::consistentStart(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, double work) {
+  Eigen::VectorXd y0, yp0, y(kSize), yp(kSize);
+  const Vector6d u = torque_(t, q, v);
+  dae_.consistentValues(t, q, v, u, y0, yp0);
+  y << y0, work;
+  yp << yp0, system_.inputPower(q, v, u);
+  integrator_->reinitialize(t, y, yp);
+  const double r = residualNorm();
+  if (!(r <= kInitialResidualLimit)) {
+    std::ostringstream os;
+    os << "rus6 forward dynamics: initial values are not consistent at t = " << t << " s (residual " << r
+       << " > " << kInitialResidualLimit << ")";
+    throw core::ModelError(os.str());
+  }
+}
+
+void ForwardSimulation::start(double t0, const IkSolution& ik) {
+  if (ik.level < IkLevel::velocity)
+    throw core::InvalidInputError("rus6 forward dynamics: the start needs IK solved to the velocity level");
+  Eigen::VectorXd q, v, vdot;
+  System::pack(ik, q, v, vdot);
+  consistentStart(t0, q, v, 0.0);
+}
+
+void ForwardSimulation::restart(double t, const Eigen::VectorXd& y) {
+  Eigen::VectorXd q = y.head(nq);
+  q.segment<4>(System::kQuaternion).normalize();  // projection onto the unit quaternions
+  consistentStart(t, q, y.segment(nq, nv), y[kWork]);
+}
+
+void ForwardSimulation::advanceTo(double t) { integrator_->advanceTo(t); }
+double ForwardSimulation::time() const noexcept { return integrator_->time(); }
+const Eigen::VectorXd& ForwardSimulation::y() const noexcept { return integrator_->y(); }
+const Eigen::VectorXd& ForwardSimulation::yp() const noexcept { return integrator_->yp(); }
+core::DaeStatistics ForwardSimulation::statistics() const { return integrator_->statistics(); }
+
+double ForwardSimulation::residualNorm() const {
+  Eigen::VectorXd r(kSize);
+  residual(time(), y(), yp(), r);
+  return r.cwiseAbs().maxCoeff();
+}
+
+Monitor ForwardSimulation::monitor() const {
+  const Eigen::VectorXd& x = y();
+  const auto q = x.head(nq), v = x.segment(nq, nv);
+  Monitor m;
+  Eigen::VectorXd phi(nc);
+  system_.constraints(q, phi);
+  m.positionResidual = phi.cwiseAbs().maxCoeff();
+  m.normResidual = std::abs(q.segment<4>(System::kQuaternion).norm() - 1.0);
+  Eigen::MatrixXd phiQ, J;
+  system_.constraintJacobians(q, phiQ, J);
+  m.velocityResidual = (J * v).cwiseAbs().maxCoeff();
+  m.multiplierNorm = x.segment(nq + nv + nc, nc).cwiseAbs().maxCoeff();
+  m.energy = system_.energy(q, v);
+  m.work = x[kWork];
+  return m;
+}
+
+IkSolution ForwardSimulation::state() const {
+  IkSolution s;
+  system_.unpack(y().head(nq), y().segment(nq, nv), yp().segment(nq, nv), s);
+  return s;
+}
+
+}  // namespace mechsim::rus6
