@@ -147,7 +147,7 @@ Report runPlugin(const std::string& pluginFile, const RunOptions& options, const
 
   const auto plugin = host::Plugin::load(pluginFile);
   const PluginDescriptor& d = plugin->descriptor();
-  for (std::uint32_t i = 0; i < d.kindCount; ++i) {
+  for (std::uint32_t i = 0; options.components && i < d.kindCount; ++i) {
     const std::string kind = d.kinds[i].name;
     if (!options.kinds.empty() && std::find(options.kinds.begin(), options.kinds.end(), kind) == options.kinds.end())
       continue;

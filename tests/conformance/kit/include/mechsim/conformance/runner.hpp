@@ -12,6 +12,7 @@
 namespace mechsim::conformance {
 
 struct RunOptions {
+  bool components = true;          // run the component checks
   std::vector<std::string> kinds;  // component kinds to check; empty = all of the plugin's kinds
   bool mechanism = true;           // run the mechanism checks if the plugin has a mechanism
   IsolationOptions isolation;
