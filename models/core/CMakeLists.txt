@@ -9,3 +9,5 @@ target_link_libraries(mechsim_core
   PUBLIC mechsim::interfaces Eigen3::Eigen
   PRIVATE SUNDIALS::ida_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::nvecserial_shared mechsim_warnings)
+# Linked statically into plugins: keep core symbols out of every plugin's exports.
+set_target_properties(mechsim_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
