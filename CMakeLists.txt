@@ -42,3 +42,6 @@ if(MECHSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Installation and the find_package(mechsim) package for out-of-tree plugins.
+include(cmake/MechsimPackage.cmake)
