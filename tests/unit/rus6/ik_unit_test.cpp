@@ -223,3 +223,39 @@ TEST(Rus6IkErrors, NonFiniteInputIsInvalid) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace mechsim::rus6;
+using namespace mechsim::rus6::test;
+
+TEST(Rus6JointSpace, ForwardKinematicsThroughALegChainInvertsTheIk) {
+  const Model model = makeModel();
+  for (AssemblyMode mode : kModes)
+    for (double t : {0.0, 1.7, 4.5, 9.2}) {
+      const IkSolution ik = solveTrajectory(model, t, mode);
+      const PlatformMotion m = platformFromJoints(model, jointVector(ik, 0), jointVector(ik, 1), jointVector(ik, 2));
+      const PlatformMotion& e = ik.platform;
+      // A round trip through closed forms: round-off only.
+      EXPECT_LT((m.r - e.r).norm(), 1e-12);
+      EXPECT_LT((m.Q - e.Q).cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_LT((m.v - e.v).norm(), 1e-12);
+      EXPECT_LT((m.omega - e.omega).norm(), 1e-12);
+      EXPECT_LT((m.a - e.a).norm(), 1e-12);
+      EXPECT_LT((m.alpha - e.alpha).norm(), 1e-12);
+      EXPECT_EQ(branchOfJoints(model, jointVector(ik, 0)), assemblyBranch(mode));
+      if (t > 0) {  // away from the Z-Y-Z lock at the start pose
+        const auto point = thesisTrajectory().at(t);
+        const TaskVectors task = taskFromPlatform(m, IkLevel::acceleration);
+        EXPECT_LT((task.pose - point.position).cwiseAbs().maxCoeff(), 1e-12);
+        EXPECT_LT((task.rates - point.velocity).cwiseAbs().maxCoeff(), 1e-12);
+        EXPECT_LT((task.accelerations - point.acceleration).cwiseAbs().maxCoeff(), 1e-12);
+      }
+    }
+  // At the start pose (θ = 0) the lock convention φ := 0 holds.
+  const TaskVectors home = taskFromPlatform(solveTrajectory(model, 0.0, AssemblyMode::A).platform, IkLevel::velocity);
+  EXPECT_TRUE(home.gimbalLock);
+  EXPECT_EQ(home.pose.tail<3>(), Eigen::Vector3d::Zero());
+}
+
+}  // namespace

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "mechsim/rus6/inverse_kinematics.hpp"
+#include "mechsim/rus6/joint_space.hpp"
 #include "mechsim/rus6/thesis_trajectory.hpp"
 
 namespace mechsim::rus6::test {
@@ -27,20 +28,6 @@ inline std::vector<double> sampleTimes(double step = 0.1, double duration = 10.0
 
 inline const AssemblyMode kModes[] = {AssemblyMode::A, AssemblyMode::B};
 inline const char* modeName(AssemblyMode m) { return m == AssemblyMode::A ? "A" : "B"; }
-
-// The 36 joint coordinates of a solution at a level (0 position, 1 rate, 2 acceleration): per leg
-// θ5, θ7, θ8, θ10, θ11, θ12.
-inline Eigen::VectorXd jointVector(const IkSolution& ik, int level) {
-  Eigen::VectorXd x(6 * kLegs);
-  for (int i = 0; i < kLegs; ++i) {
-    const LegSolution& l = ik.legs[i];
-    const Eigen::Vector3d& legPart = level == 0 ? l.k.theta : level == 1 ? l.k.thetaDot : l.k.thetaDdot;
-    const Eigen::Vector3d& sPart = level == 0 ? l.sJoint.angles : level == 1 ? l.sJoint.rates : l.sJoint.accelerations;
-    x.segment<3>(6 * i) = legPart;
-    x.segment<3>(6 * i + 3) = sPart;
-  }
-  return x;
-}
 
 // Angle differences modulo 2π.
 inline Eigen::VectorXd wrapped(Eigen::VectorXd d) {

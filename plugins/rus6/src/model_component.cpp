@@ -1,0 +1,91 @@
+#include "model_component.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mechsim/core/error.hpp"
+
+namespace mechsim::rus6_plugin {
+
+namespace {
+
+const char* const kTask[6] = {"x", "y", "z", "psi", "theta", "phi"};
+const char* const kJoints[6] = {"theta5", "theta7", "theta8", "theta10", "theta11", "theta12"};
+
+std::string unitOf(const std::string& name) {
+  if (name.find("delta") != std::string::npos) return "rad";
+  if (name.rfind("eps_", 0) == 0) return "1";
+  if (name == "g") return "m/s2";
+  if (name == "f_t") return "N";
+  if (name == "m_t") return "N.m";
+  if (name[0] == 'm') return "kg";
+  if (name[0] == 'I') return "kg.m2";
+  return "m";
+}
+
+}  // namespace
+
+ModelComponent::ModelComponent(std::string kind, std::string description, const std::vector<std::string>& excluded)
+    : ComponentBase(std::move(kind), std::move(description)) {
+  const rus6::Parameters defaults = rus6::parameterSet("default");
+  const std::vector<std::string> all = rus6::parameterNames();
+  auto listed = [](const std::vector<std::string>& list, const std::string& name) {
+    return std::find(list.begin(), list.end(), name) != list.end();
+  };
+  for (const std::string& name : all) {
+    const bool everyLeg = listed(all, "leg1." + name);  // an alias for six per-leg variables: skipped
+    if (!everyLeg && !listed(excluded, name)) names_.push_back(name);
+  }
+  values_.resize(names_.size());
+  starts_.resize(names_.size());
+  addParameter("parameter_set", &parameterSet_, "1", "named parameter set: 0 = default, 1 = thesis (rus6.md §4.6)");
+  for (std::size_t k = 0; k < names_.size(); ++k) {
+    values_[k] = starts_[k] = rus6::getParameter(defaults, names_[k]);
+    addParameter(names_[k], &values_[k], unitOf(names_[k].substr(names_[k].find('.') + 1)),
+                 "rus6 parameter (rus6.md §4); overrides the chosen set when changed");
+  }
+  addParameter("assembly_mode", &assemblyMode_, "1", "0 = A (cranks outward), 1 = B (inward), 2 = custom (leg{i}.sigma)");
+  for (int i = 0; i < rus6::kLegs; ++i) {
+    sigma_[i] = i % 2 ? -1 : 1;
+    addParameter("leg" + std::to_string(i + 1) + ".sigma", &sigma_[i], "1", "branch sign (+1/-1) for assembly_mode 2");
+  }
+}
+
+std::vector<std::string> ModelComponent::taskNames(const char* suffix) {
+  std::vector<std::string> names;
+  for (const char* c : kTask) names.push_back(std::string("platform.") + c + suffix);
+  return names;
+}
+
+std::vector<std::string> ModelComponent::jointNames(const char* suffix) {
+  std::vector<std::string> names;
+  for (int i = 1; i <= rus6::kLegs; ++i)
+    for (const char* j : kJoints) names.push_back("leg" + std::to_string(i) + "." + j + suffix);
+  return names;
+}
+
+void ModelComponent::onEnterInitialization(double tolerance, double, double) {
+  const auto& sets = rus6::parameterSetNames();
+  const double index = parameterSet_;
+  if (index != std::floor(index) || index < 0 || index >= static_cast<double>(sets.size()))
+    throw core::InvalidInputError("parameter 'parameter_set' must be 0 (default) or 1 (thesis), got " +
+                                  std::to_string(index));
+  rus6::Parameters p = rus6::parameterSet(sets[static_cast<std::size_t>(index)]);
+  for (std::size_t k = 0; k < names_.size(); ++k)
+    if (values_[k] != starts_[k]) rus6::setParameter(p, names_[k], values_[k]);
+  if (assemblyMode_ == 0 || assemblyMode_ == 1) {
+    branch_ = rus6::assemblyBranch(assemblyMode_ == 0 ? rus6::AssemblyMode::A : rus6::AssemblyMode::B);
+  } else if (assemblyMode_ == 2) {
+    for (int i = 0; i < rus6::kLegs; ++i) {
+      if (sigma_[i] != 1 && sigma_[i] != -1)
+        throw core::InvalidInputError("parameter 'leg" + std::to_string(i + 1) + ".sigma' must be +1 or -1");
+      branch_[i] = static_cast<int>(sigma_[i]);
+    }
+  } else {
+    throw core::InvalidInputError("parameter 'assembly_mode' must be 0 (A), 1 (B) or 2 (custom)");
+  }
+  model_ = std::make_unique<rus6::Model>(p);
+  tolerance_ = tolerance;
+}
+
+}  // namespace mechsim::rus6_plugin

@@ -1,0 +1,43 @@
+#pragma once
+// ModelComponent: what every rus6 component shares — the `parameter_set` index (host/README.md
+// convention: 0 = default, 1 = thesis), every model parameter by its rus6 name (per-leg values as
+// leg{i}.<name>), the assembly branch (`assembly_mode` 0 = A, 1 = B, 2 = custom with leg{i}.sigma),
+// and the validated Model built from them on enterInitialization.
+//
+// A model parameter overrides the chosen set when its value differs from its start value (the
+// `default` set's value); one left at its start takes the chosen set's value.
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mechsim/rus6/inverse_kinematics.hpp"
+#include "mechsim/sdk/component_base.hpp"
+
+namespace mechsim::rus6_plugin {
+
+class ModelComponent : public sdk::ComponentBase {
+ protected:
+  // `excluded`: model parameters this kind takes as inputs instead (e.g. the tool loads).
+  ModelComponent(std::string kind, std::string description, const std::vector<std::string>& excluded = {});
+
+  void onEnterInitialization(double tolerance, double startTime, double stopTime) override;
+
+  const rus6::Model& model() const { return *model_; }
+  const rus6::Branch& branch() const noexcept { return branch_; }
+  // The platform inputs or outputs (x, y, z, psi, theta, phi) and their rates, as variable names.
+  static std::vector<std::string> taskNames(const char* suffix);
+  static std::vector<std::string> jointNames(const char* suffix);
+  double tolerance() const noexcept { return tolerance_; }
+
+ private:
+  double parameterSet_ = 0, assemblyMode_ = 0;
+  std::array<double, rus6::kLegs> sigma_{};
+  std::vector<std::string> names_;
+  std::vector<double> values_, starts_;
+  std::unique_ptr<rus6::Model> model_;
+  rus6::Branch branch_{};
+  double tolerance_ = 0;
+};
+
+}  // namespace mechsim::rus6_plugin

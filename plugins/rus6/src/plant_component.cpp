@@ -1,0 +1,167 @@
+// rus6.plant: actuator torques in; platform pose and rates, all joint states, constraint residuals
+// and energy out. The forward-dynamics DAE (rus6.md §7) is integrated by IDA inside doStep with the
+// torques held over the step. Outputs depend on the state only (no direct feedthrough).
+//
+// IDA continues across communication points (the held torques change the residual there); it is
+// restarted from the state (consistent v̇, λ for the current torques, quaternion projected to unit
+// norm) after initialization, after saveState and after restoreState, so that a run resumed from a
+// saved state repeats the original bit for bit.
+#include <cmath>
+
+#include "mechsim/core/error.hpp"
+#include "mechsim/rus6/joint_space.hpp"
+#include "mechsim/rus6/simulation.hpp"
+#include "mechsim/rus6_plugin/components.hpp"
+#include "model_component.hpp"
+
+namespace mechsim::rus6_plugin {
+
+namespace {
+
+class PlantComponent final : public ModelComponent {
+ public:
+  PlantComponent()
+      : ModelComponent("rus6.plant", "rus6 forward dynamics (GGL index-2 DAE, SUNDIALS IDA): torques -> motion") {
+    const char* task[6] = {"x", "y", "z", "psi", "theta", "phi"};
+    for (int c = 0; c < 6; ++c)
+      addParameter(std::string("start.") + task[c], &startPose_[c], c < 3 ? "m" : "rad", "initial platform pose (Z-Y-Z)");
+    for (int c = 0; c < 3; ++c) {
+      addParameter(std::string("start.v.") + "xyz"[c], &startTwist_[c], "m/s", "initial platform velocity, world");
+      addParameter(std::string("start.omega.") + "xyz"[c], &startTwist_[3 + c], "rad/s",
+                   "initial platform angular velocity, world");
+    }
+    addParameter("rtol", &rtol_, "1", "IDA relative tolerance; 0 = the tolerance of enterInitialization, else 1e-8");
+    std::vector<ValueRef> tau;
+    for (int i = 0; i < rus6::kLegs; ++i)
+      tau.push_back(addInput("leg" + std::to_string(i + 1) + ".tau", &tau_[i], "N.m", "actuator torque t^i, held over the step"));
+    addPort("tau", Causality::input, tau);
+
+    const char* units[3][2] = {{"m", "rad"}, {"m/s", "rad/s"}, {"m/s2", "rad/s2"}};
+    const char* suffix[3] = {"", "_dot", "_ddot"};
+    const char* ports[3] = {"pose", "velocity", "acceleration"};
+    for (int level = 0; level < 3; ++level) {
+      std::vector<ValueRef> port;
+      const auto names = taskNames(suffix[level]);
+      for (int c = 0; c < 6; ++c)
+        port.push_back(addOutput(names[c], &task_[level][c], units[level][c / 3],
+                                 "platform task coordinate (Z-Y-Z; phi := 0 at sin(theta) < 1e-9)"));
+      addPort(ports[level], Causality::output, port);
+    }
+    std::vector<ValueRef> quaternion, omega;
+    for (int c = 0; c < 4; ++c)
+      quaternion.push_back(addOutput("platform.q" + std::to_string(c), &quaternion_[c], "1", "platform quaternion, scalar first"));
+    for (int c = 0; c < 3; ++c)
+      omega.push_back(addOutput(std::string("platform.omega.") + "xyz"[c], &omega_[c], "rad/s", "platform angular velocity, world"));
+    addPort("quaternion", Causality::output, quaternion);
+    addPort("angular_velocity", Causality::output, omega);
+    const char* jointPorts[2] = {"joints", "joint_rates"};
+    for (int level = 0; level < 2; ++level) {
+      std::vector<ValueRef> port;
+      const auto names = jointNames(suffix[level]);
+      for (int k = 0; k < rus6::kJointCoordinates; ++k)
+        port.push_back(addOutput(names[k], &joints_[level][k], units[level][1], "joint coordinate (rus6.md §2)"));
+      addPort(jointPorts[level], Causality::output, port);
+    }
+    addOutput("constraint_residual", &constraintResidual_, "m", "max of |Phi| (m) and |Phi_v v| (m/s)");
+    addOutput("residual.position", &monitor_.positionResidual, "m", "max |Phi_i|");
+    addOutput("residual.velocity", &monitor_.velocityResidual, "m/s", "max |Phi_v v|");
+    addOutput("residual.norm", &monitor_.normResidual, "1", "| |q_p| - 1 |");
+    addOutput("residual.mu", &monitor_.multiplierNorm, "m/s", "max |mu| (GGL multipliers)");
+    addOutput("energy", &monitor_.energy, "J", "kinetic + potential energy");
+    addOutput("work", &monitor_.work, "J", "input work of torques and tool loads since the start");
+    for (int i = 0; i < rus6::kLegs; ++i) {
+      const std::string leg = "leg" + std::to_string(i + 1);
+      for (int c = 0; c < 3; ++c)
+        addLocal(leg + ".F9_w." + "xyz"[c], &lambda_[3 * i + c], "N", "S-joint force rod -> platform, world (lambda)");
+      addLocal(leg + ".sigma", &sigma_[i], "1", "current branch sign (the plant never enforces a mode after t0)");
+      addLocal(leg + ".cos_theta8", &cosTheta8_[i], "1", "|cos theta8| (U-joint margin)");
+    }
+  }
+
+ private:
+  void onEnterInitialization(double tolerance, double startTime, double stopTime) override {
+    ModelComponent::onEnterInitialization(tolerance, startTime, stopTime);
+    rus6::requirePhysicalInertias(model().parameters());  // §7.6: refuse before anything runs
+  }
+
+  void onExitInitialization() override {
+    rus6::SimulationOptions options;
+    options.relativeTolerance = rtol_ > 0 ? rtol_ : tolerance() > 0 ? tolerance() : 1e-8;
+    sim_ = std::make_unique<rus6::ForwardSimulation>(
+        model(), rus6::toolLoadOf(model().parameters()),
+        [this](double, core::ConstVectorRef, core::ConstVectorRef) { return tau_; }, options);
+    rus6::PlatformMotion m = rus6::platformMotionFromZyz(startPose_, rus6::Vector6d::Zero(), rus6::Vector6d::Zero());
+    m.v = startTwist_.head<3>();
+    m.omega = startTwist_.tail<3>();
+    rus6::IkSolution ik;
+    rus6::inverseKinematics(model(), m, branch(), rus6::IkLevel::velocity, ik);
+    sim_->start(time(), ik);
+    restartPending_ = false;
+    publish();
+  }
+
+  void step(double t, double h) override {
+    if (restartPending_) sim_->restart(t, pendingY_.size() ? pendingY_ : sim_->y());
+    restartPending_ = false;
+    pendingY_.resize(0);
+    sim_->advanceTo(t + h);
+    publish();
+  }
+
+  std::vector<double> saveInternalState() const override {
+    restartPending_ = true;  // the original run restarts here too, as a resumed one will
+    return std::vector<double>(sim_->y().data(), sim_->y().data() + sim_->y().size());
+  }
+  void restoreInternalState(const std::vector<double>& values) override {
+    if (values.size() != static_cast<std::size_t>(rus6::ForwardSimulation::kSize))
+      throw core::InvalidInputError("rus6.plant: saved state has the wrong size");
+    pendingY_ = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+    restartPending_ = true;
+  }
+
+  // Outputs from the integrator's current point.
+  void publish() {
+    const rus6::IkSolution s = sim_->state();
+    const rus6::TaskVectors task = rus6::taskFromPlatform(s.platform, rus6::IkLevel::acceleration);
+    task_[0] = task.pose;
+    task_[1] = task.rates;
+    task_[2] = task.accelerations;
+    quaternion_ = sim_->y().segment<4>(rus6::ForwardDynamicsSystem::kQuaternion).normalized();
+    omega_ = s.platform.omega;
+    for (int i = 0; i < rus6::kLegs; ++i) {
+      const rus6::LegSolution& leg = s.legs[i];
+      joints_[0].segment<3>(6 * i) = leg.k.theta;
+      joints_[0].segment<3>(6 * i + 3) = leg.sJoint.angles;
+      joints_[1].segment<3>(6 * i) = leg.k.thetaDot;
+      joints_[1].segment<3>(6 * i + 3) = leg.sJoint.rates;
+      sigma_[i] = leg.sigma;
+      cosTheta8_[i] = std::abs(std::cos(leg.k.theta[2]));
+    }
+    monitor_ = sim_->monitor();
+    constraintResidual_ = std::max(monitor_.positionResidual, monitor_.velocityResidual);
+    lambda_ = sim_->y().segment<18>(rus6::ForwardDynamicsSystem::kPositions + rus6::ForwardDynamicsSystem::kVelocities);
+  }
+
+  using Joints = Eigen::Matrix<double, rus6::kJointCoordinates, 1>;
+  rus6::Vector6d startPose_ = (rus6::Vector6d() << 0, 0, 0.3, 0, 0, 0).finished();
+  rus6::Vector6d startTwist_ = rus6::Vector6d::Zero();
+  double rtol_ = 0;
+  rus6::Vector6d tau_ = rus6::Vector6d::Zero();
+  rus6::Vector6d task_[3] = {rus6::Vector6d::Zero(), rus6::Vector6d::Zero(), rus6::Vector6d::Zero()};
+  Eigen::Vector4d quaternion_ = Eigen::Vector4d::Zero();
+  Eigen::Vector3d omega_ = Eigen::Vector3d::Zero();
+  Joints joints_[2] = {Joints::Zero(), Joints::Zero()};
+  rus6::Monitor monitor_;
+  double constraintResidual_ = 0;
+  Eigen::Matrix<double, 18, 1> lambda_ = Eigen::Matrix<double, 18, 1>::Zero();
+  rus6::Vector6d sigma_ = rus6::Vector6d::Zero(), cosTheta8_ = rus6::Vector6d::Zero();
+  std::unique_ptr<rus6::ForwardSimulation> sim_;
+  mutable bool restartPending_ = false;
+  Eigen::VectorXd pendingY_;
+};
+
+}  // namespace
+
+std::unique_ptr<Component> makePlantComponent() { return std::make_unique<PlantComponent>(); }
+
+}  // namespace mechsim::rus6_plugin
