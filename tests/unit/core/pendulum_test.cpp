@@ -129,6 +129,30 @@ TEST(CartesianPendulum, BaseClassDefaultsMatchClosedForms) {
   EXPECT_NEAR(jdotV[0], v.squaredNorm(), 1e-9);
 }
 
+TEST(CartesianPendulum, GglLayoutAndConsistentValuesOfAMovingState) {
+  const CartesianPendulum pendulum(kMass, kLength, kGravity);
+  const GglDae dae(pendulum);
+  ASSERT_EQ(dae.size(), 6);  // (x, y, vx, vy, λ, μ)
+  EXPECT_EQ(dae.differentialIds(), (Eigen::VectorXd(6) << 1, 1, 1, 1, 0, 0).finished());
+  EXPECT_EQ(dae.absoluteTolerances(1e-9, 2.0), (Eigen::VectorXd(6) << 1e-9, 1e-9, 1e-9, 1e-9, 2.0, 2.0).finished());
+  // On the rod, moving tangentially at 3 m/s: Φ = 0 and J v = 0 up to rounding.
+  const double theta = 0.9;
+  const Eigen::Vector2d q(kLength * std::sin(theta), -kLength * std::cos(theta));
+  const Eigen::Vector2d v = 3.0 * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+  Eigen::VectorXd y, yp, r(6);
+  dae.consistentValues(0.0, q, v, Eigen::VectorXd(), y, yp);
+  EXPECT_LT(dae.constraintResidual(y), 1e-15);
+  dae.residual(0.0, y, yp, Eigen::VectorXd(), r);
+  // The default J̇ v is a central difference (exact here up to rounding ~1e-10 of |v|² = 9), which
+  // bounds how well v̇ and λ satisfy the residual.
+  EXPECT_LT(r.cwiseAbs().maxCoeff(), 1e-9);
+  // Centripetal acceleration |v|²/L towards the pivot plus the tangential part of gravity.
+  const Eigen::Vector2d inward = -q / kLength, tangent(std::cos(theta), std::sin(theta));
+  EXPECT_NEAR(yp.segment(2, 2).dot(inward), v.squaredNorm() / kLength, 1e-9);
+  EXPECT_NEAR(yp.segment(2, 2).dot(tangent), -kGravity * std::sin(theta), 1e-9);
+  EXPECT_NEAR(dae.energy(y), 0.5 * kMass * 9.0 + kMass * kGravity * q[1], 1e-14);
+}
+
 TEST(CartesianPendulum, AccelerationsAtRestAreGravityAlongTheTangent) {
   const CartesianPendulum pendulum(kMass, kLength, kGravity);
   const GglDae dae(pendulum);
