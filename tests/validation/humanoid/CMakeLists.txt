@@ -1,3 +1,9 @@
 mechsim_add_gtest(NAME test_humanoid_model
   SOURCES test_model_and_ik.cpp test_dynamics.cpp test_gait.cpp test_balance.cpp
   LINK mechsim::humanoid_model)
+
+# Scenario files run through the real command-line program and plugin.
+mechsim_add_gtest(NAME test_humanoid_scenarios SOURCES test_scenarios.cpp)
+target_compile_definitions(test_humanoid_scenarios PRIVATE
+  MECHSIM_BINARY="$<TARGET_FILE:mechsim>" MECHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_humanoid_scenarios mechsim mechsim_plugin_humanoid)

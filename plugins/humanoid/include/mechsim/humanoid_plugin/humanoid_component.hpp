@@ -1,0 +1,56 @@
+#pragma once
+// HumanoidComponent: what every humanoid component shares: the model parameters (a named parameter
+// set plus the scalar keys of spec §6.6 as Float64 parameters) and the variable groups of a moving
+// frame (pose, twist, acceleration), so that gait, IK, inverse dynamics and plant name them alike.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "mechsim/humanoid/leg_ik.hpp"
+#include "mechsim/sdk/component_base.hpp"
+
+namespace mechsim::humanoid_plugin {
+
+// The parameter sets of spec §6.5, in the order of MechanismDescription::parameterSets.
+const std::vector<std::string>& parameterSetNames();
+humanoid::HumanoidParameters parameterSet(int index);
+
+// A frame's variables: pose [qw, qx, qy, qz, x, y, z] (scalar-first quaternion, point position),
+// twist [ωx, ωy, ωz, vx, vy, vz] and its rate (world frame).
+struct FrameVariables {
+  std::array<double, 7> pose{1, 0, 0, 0, 0, 0, 0};
+  std::array<double, 6> twist{}, twistRate{};
+};
+
+// FrameVariables ↔ FrameMotion. The quaternion is normalised; one of norm below 1e-6 is refused
+// naming `what`.
+humanoid::FrameMotion toMotion(const FrameVariables& frame, const std::string& what);
+void fromMotion(const humanoid::FrameMotion& motion, FrameVariables& frame);
+
+class HumanoidComponent : public sdk::ComponentBase {
+ protected:
+  using ComponentBase::ComponentBase;
+
+  // Declares `parameter_set` (index into parameterSetNames()) and the model keys; call it first.
+  void declareModelParameters();
+  // The selected set with every key applied whose value differs from the set's own value. Throws
+  // InvalidInputError naming the key.
+  humanoid::HumanoidParameters modelParameters() const;
+
+  // Declares `<prefix>.qw … <prefix>.z` (port `<port>`), `<prefix>.wx … .vz` (port `<port>_rate`)
+  // and `<prefix>.wx.dot … .vz.dot` (port `<port>_acc`) as inputs or outputs; returns the value
+  // references in that order. Outputs depend on `dependsOn`.
+  std::vector<ValueRef> declareFrame(const std::string& prefix, const std::string& port, Causality causality,
+                                     FrameVariables& frame, const std::string& what,
+                                     const std::vector<ValueRef>& dependsOn = {});
+
+ private:
+  struct ModelKey {
+    std::string name;
+    double value;
+  };
+  double parameterSet_ = 0.0;
+  std::vector<ModelKey> keys_;  // sized once in declareModelParameters: variables bind to its elements
+};
+
+}  // namespace mechsim::humanoid_plugin

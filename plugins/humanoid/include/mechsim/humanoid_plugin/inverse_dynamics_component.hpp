@@ -1,0 +1,45 @@
+#pragma once
+// humanoid.inverse_dynamics: spec §10 as a component. Inputs: the pelvis frame, the 22 joints with
+// rates and accelerations, the stance flags. Outputs (feedthrough): the 22 joint torques of the
+// selected mode (id.mode) and method (id.method: NOC or RNEA), the base residual, and — always from
+// physical mode, so that thesis-mode runs report where their ZMP goes — the ground wrench of each
+// foot about its sole point S, the ZMP (centre of pressure of the stance foot) and the weld flags.
+#include <memory>
+
+#include "mechsim/humanoid/inverse_dynamics.hpp"
+#include "mechsim/humanoid/stance_weld.hpp"
+#include "mechsim/humanoid_plugin/humanoid_component.hpp"
+#include "mechsim/humanoid_plugin/joint_variables.hpp"
+
+namespace mechsim::humanoid_plugin {
+
+class InverseDynamicsComponent final : public HumanoidComponent {
+ public:
+  static constexpr const char* kKind = "humanoid.inverse_dynamics";
+  static constexpr const char* kDescription =
+      "humanoid inverse dynamics (spec 10): joint states -> 22 joint torques, ground wrench, ZMP, weld flags";
+  InverseDynamicsComponent();
+
+ private:
+  void onEnterInitialization(double tolerance, double startTime, double stopTime) override;
+  void evaluateOutputs() override;
+  void step(double, double) override {}  // stateless
+
+  double method_ = 0, baseAcceleration_ = 0;
+  FrameVariables pelvis_;
+  JointVariables joints_;
+  double stance_[2] = {1, 0};
+  std::array<double, humanoid::kJoints> tau_{};
+  std::array<double, 6> baseResidual_{};
+  std::array<double, 12> wrench_{};  // per foot: n_S (3), f (3)
+  std::array<double, 3> zmp_{};
+  double normalPositive_ = 1, copInside_ = 1, withinFriction_ = 1, holds_ = 1;
+
+  std::unique_ptr<humanoid::HumanoidModel> model_, physicalModel_;
+  std::unique_ptr<humanoid::HumanoidInverseDynamics> id_, physicalId_;  // physicalId_: thesis mode only
+  std::unique_ptr<humanoid::StanceWeld> weld_;
+  Eigen::VectorXd q_, v_, a_;
+  humanoid::InverseDynamicsResult result_, physical_;
+};
+
+}  // namespace mechsim::humanoid_plugin

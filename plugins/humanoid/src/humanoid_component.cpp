@@ -1,0 +1,145 @@
+#include "mechsim/humanoid_plugin/humanoid_component.hpp"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "mechsim/core/error.hpp"
+
+namespace mechsim::humanoid_plugin {
+
+namespace {
+
+using humanoid::HumanoidParameters;
+
+// A scalar model key exposed as a component parameter; `get` reads its value from a parameter set.
+struct KeySpec {
+  const char* name;
+  const char* unit;
+  const char* description;
+  double (*get)(const HumanoidParameters&);
+};
+
+// id.mode defaults to this: "as the parameter set" (the sets differ only in id.mode, §6.5).
+constexpr double kFromSet = -1.0;
+
+const KeySpec kKeys[] = {
+    {"gravity", "m/s2", "gravity along -z", [](const HumanoidParameters& p) { return p.gravity; }},
+    {"mass.total", "kg", "total mass; scales every mass and inertia (spec 6.6)",
+     [](const HumanoidParameters& p) {
+       double m = 0.0;
+       for (const auto& b : p.bodies) m += b.mass;
+       return m;
+     }},
+    {"geom.y21", "m", "c -> hip-pitch axis, lateral", [](const HumanoidParameters& p) { return p.y21; }},
+    {"geom.y43", "m", "hip link, lateral", [](const HumanoidParameters& p) { return p.y43; }},
+    {"geom.z65", "m", "thigh H -> K", [](const HumanoidParameters& p) { return p.z65; }},
+    {"geom.z87", "m", "shank K -> A", [](const HumanoidParameters& p) { return p.z87; }},
+    {"geom.z1110", "m", "A -> foot frame along the ankle-yaw axis", [](const HumanoidParameters& p) { return p.z1110; }},
+    {"geom.z1312", "m", "foot frame -> toe-joint level", [](const HumanoidParameters& p) { return p.z1312; }},
+    {"geom.x1413", "m", "foot: forward to the toe joint", [](const HumanoidParameters& p) { return p.x1413; }},
+    {"geom.xgp", "m", "toe joint -> toe CoM", [](const HumanoidParameters& p) { return p.xgp; }},
+    {"geom.z10", "m", "c -> pelvis CoM, vertical", [](const HumanoidParameters& p) { return p.z10; }},
+    {"thesis.force", "N", "thesis mode: vertical force on each stance foot", [](const HumanoidParameters& p) { return p.thesisForce; }},
+    {"physical.ds_length", "m", "double support: moment weight length", [](const HumanoidParameters& p) { return p.dsLength; }},
+    {"sole.heel", "m", "sole rectangle: heel behind the sole point S", [](const HumanoidParameters& p) { return p.soleHeel; }},
+    {"sole.toe", "m", "sole rectangle: toe tip ahead of S", [](const HumanoidParameters& p) { return p.soleToe; }},
+    {"sole.half_width", "m", "sole rectangle: half width", [](const HumanoidParameters& p) { return p.soleHalfWidth; }},
+    {"contact.friction", "1", "friction coefficient for the weld-validity flag", [](const HumanoidParameters& p) { return p.friction; }},
+    {"ik.foot_point", "1", "IK foot point: 0 = ankle centre A, 1 = toe CoM (thesis R_p)",
+     [](const HumanoidParameters& p) { return p.ikFootPoint == humanoid::FootPoint::ankle ? 0.0 : 1.0; }},
+    {"ik.singular_tol", "1", "singularity threshold of the leg IK", [](const HumanoidParameters& p) { return p.ikSingularTol; }},
+    {"id.mode", "1", "-1 = as the parameter set, 0 = physical, 1 = thesis", [](const HumanoidParameters&) { return kFromSet; }},
+    {"id.tdot", "1", "0 = correct Tdot, 1 = the thesis's Tdot (E13; test V18 only)",
+     [](const HumanoidParameters& p) { return p.thesisTdot ? 1.0 : 0.0; }},
+};
+
+}  // namespace
+
+const std::vector<std::string>& parameterSetNames() {
+  static const std::vector<std::string> names = {"default", "thesis"};
+  return names;
+}
+
+HumanoidParameters parameterSet(int index) {
+  if (index == 0) return HumanoidParameters::defaults();
+  if (index == 1) return HumanoidParameters::thesisSet();
+  throw core::InvalidInputError("parameter 'parameter_set' must be 0 (default) or 1 (thesis), got " +
+                                std::to_string(index));
+}
+
+humanoid::FrameMotion toMotion(const FrameVariables& f, const std::string& what) {
+  const Eigen::Quaterniond q(f.pose[0], f.pose[1], f.pose[2], f.pose[3]);
+  if (!(q.norm() > 1e-6)) throw core::InvalidInputError(what + ": orientation quaternion has norm " + std::to_string(q.norm()));
+  humanoid::FrameMotion m;
+  m.Q = q.normalized().toRotationMatrix();
+  m.position << f.pose[4], f.pose[5], f.pose[6];
+  m.omega << f.twist[0], f.twist[1], f.twist[2];
+  m.velocity << f.twist[3], f.twist[4], f.twist[5];
+  m.alpha << f.twistRate[0], f.twistRate[1], f.twistRate[2];
+  m.acceleration << f.twistRate[3], f.twistRate[4], f.twistRate[5];
+  return m;
+}
+
+void fromMotion(const humanoid::FrameMotion& m, FrameVariables& f) {
+  Eigen::Quaterniond q(m.Q);
+  if (q.w() < 0) q.coeffs() = -q.coeffs();
+  f.pose = {q.w(), q.x(), q.y(), q.z(), m.position.x(), m.position.y(), m.position.z()};
+  f.twist = {m.omega.x(), m.omega.y(), m.omega.z(), m.velocity.x(), m.velocity.y(), m.velocity.z()};
+  f.twistRate = {m.alpha.x(), m.alpha.y(), m.alpha.z(), m.acceleration.x(), m.acceleration.y(), m.acceleration.z()};
+}
+
+void HumanoidComponent::declareModelParameters() {
+  addParameter("parameter_set", &parameterSet_, "1", "0 = default (physical mode), 1 = thesis (thesis mode)");
+  const HumanoidParameters defaults = HumanoidParameters::defaults();
+  keys_.reserve(std::size(kKeys));
+  for (const KeySpec& k : kKeys) keys_.push_back({k.name, k.get(defaults)});
+  for (std::size_t i = 0; i < keys_.size(); ++i)
+    addParameter(kKeys[i].name, &keys_[i].value, kKeys[i].unit, kKeys[i].description);
+}
+
+HumanoidParameters HumanoidComponent::modelParameters() const {
+  if (parameterSet_ != std::floor(parameterSet_))
+    throw core::InvalidInputError("parameter 'parameter_set' must be an integer index");
+  HumanoidParameters p = parameterSet(static_cast<int>(parameterSet_));
+  const HumanoidParameters base = p;
+  // mass.total first: explicit keys win over its scaling (§6.6).
+  for (std::size_t i = 0; i < keys_.size(); ++i)
+    if (keys_[i].name == "mass.total" && keys_[i].value != kKeys[i].get(base)) p.set(keys_[i].name, keys_[i].value);
+  for (std::size_t i = 0; i < keys_.size(); ++i) {
+    if (keys_[i].name == "mass.total" || keys_[i].value == kKeys[i].get(base)) continue;
+    p.set(keys_[i].name, keys_[i].value);
+  }
+  return p;
+}
+
+std::vector<ValueRef> HumanoidComponent::declareFrame(const std::string& prefix, const std::string& port,
+                                                      Causality causality, FrameVariables& f, const std::string& what,
+                                                      const std::vector<ValueRef>& dependsOn) {
+  auto add = [&](const std::string& name, double* storage, const char* unit, const std::string& description) {
+    return causality == Causality::input ? addInput(prefix + "." + name, storage, unit, what + ": " + description)
+                                         : addOutput(prefix + "." + name, storage, unit, what + ": " + description,
+                                                     dependsOn);
+  };
+  static const char* poseNames[] = {"qw", "qx", "qy", "qz", "x", "y", "z"};
+  static const char* twistNames[] = {"wx", "wy", "wz", "vx", "vy", "vz"};
+  std::vector<ValueRef> pose, twist, rate;
+  for (int i = 0; i < 7; ++i)
+    pose.push_back(add(poseNames[i], &f.pose[static_cast<std::size_t>(i)], i < 4 ? "1" : "m",
+                       i < 4 ? "orientation quaternion (scalar first, world)" : "position (world)"));
+  for (int i = 0; i < 6; ++i)
+    twist.push_back(add(twistNames[i], &f.twist[static_cast<std::size_t>(i)], i < 3 ? "rad/s" : "m/s",
+                        i < 3 ? "angular velocity (world)" : "velocity of the point (world)"));
+  for (int i = 0; i < 6; ++i)
+    rate.push_back(add(std::string(twistNames[i]) + ".dot", &f.twistRate[static_cast<std::size_t>(i)],
+                       i < 3 ? "rad/s2" : "m/s2", i < 3 ? "angular acceleration (world)" : "acceleration of the point (world)"));
+  addPort(port, causality, pose);
+  addPort(port + "_rate", causality, twist);
+  addPort(port + "_acc", causality, rate);
+  std::vector<ValueRef> all = pose;
+  all.insert(all.end(), twist.begin(), twist.end());
+  all.insert(all.end(), rate.begin(), rate.end());
+  return all;
+}
+
+}  // namespace mechsim::humanoid_plugin

@@ -1,0 +1,130 @@
+#include "mechsim/humanoid_plugin/inverse_dynamics_component.hpp"
+
+#include <cmath>
+
+#include "mechsim/core/error.hpp"
+
+namespace mechsim::humanoid_plugin {
+
+InverseDynamicsComponent::InverseDynamicsComponent()
+    : HumanoidComponent(kKind, kDescription), q_(humanoid::kNq), v_(humanoid::kNv), a_(humanoid::kNv) {
+  declareModelParameters();
+  addParameter("id.method", &method_, "1", "0 = natural orthogonal complement (thesis), 1 = recursive Newton-Euler");
+  addParameter("id.base_acceleration", &baseAcceleration_, "1",
+               "0 = pelvis acceleration from the input; 1 = the one that keeps the stance foot welded (single support)");
+  declareFrame("pelvis", "pelvis", Causality::input, pelvis_, "pelvis point c");
+  const auto& names = jointNames();
+  std::vector<ValueRef> q, v, a;
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    q.push_back(addInput(names[j], &joints_.q[j], "rad", "joint angle"));
+    v.push_back(addInput(names[j] + ".dot", &joints_.v[j], "rad/s", "joint rate"));
+    a.push_back(addInput(names[j] + ".ddot", &joints_.a[j], "rad/s2", "joint acceleration"));
+  }
+  addPort("joints", Causality::input, q);
+  addPort("joint_rates", Causality::input, v);
+  addPort("joint_accelerations", Causality::input, a);
+  addPort("stance", Causality::input,
+          {addInput("left.stance", &stance_[0], "1", "1 if the left foot is in stance"),
+           addInput("right.stance", &stance_[1], "1", "1 if the right foot is in stance")});
+
+  const std::vector<ValueRef> in = allInputs();
+  std::vector<ValueRef> tau, base;
+  for (std::size_t j = 0; j < names.size(); ++j)
+    tau.push_back(addOutput(names[j] + ".tau", &tau_[j], "N.m", "joint torque on the child body about +axis", in));
+  addPort("tau", Causality::output, tau);
+  static const char* wrenchNames[] = {"nx", "ny", "nz", "fx", "fy", "fz"};
+  for (int i = 0; i < 6; ++i)
+    base.push_back(addOutput(std::string("base_residual.") + wrenchNames[i], &baseResidual_[static_cast<std::size_t>(i)],
+                             i < 3 ? "N.m" : "N", "base rows b[0:6] (moment about c; force); ignored in thesis mode", in));
+  addPort("base_residual", Causality::output, base);
+  for (int s = 0; s < 2; ++s) {
+    std::vector<ValueRef> w;
+    for (int i = 0; i < 6; ++i)
+      w.push_back(addOutput(std::string(s ? "right" : "left") + ".ground." + wrenchNames[i],
+                            &wrench_[static_cast<std::size_t>(6 * s + i)], i < 3 ? "N.m" : "N",
+                            "physical-mode ground wrench on the foot (moment about the sole point S; force; world)", in));
+    addPort(std::string(s ? "right" : "left") + ".ground", Causality::output, w);
+  }
+  addPort("zmp", Causality::output,
+          {addOutput("zmp.x", &zmp_[0], "m", "ZMP = centre of pressure of the stance foot (world)", in),
+           addOutput("zmp.y", &zmp_[1], "m", "ZMP = centre of pressure of the stance foot (world)", in),
+           addOutput("zmp.z", &zmp_[2], "m", "ZMP = centre of pressure of the stance foot (world)", in)});
+  addOutput("weld.normal_positive", &normalPositive_, "1", "1 if the stance normal force is > 0", in);
+  addOutput("weld.cop_inside_sole", &copInside_, "1", "1 if the ZMP lies inside the sole rectangle", in);
+  addOutput("weld.within_friction", &withinFriction_, "1", "1 if |f_t| <= contact.friction f_n", in);
+  addOutput("weld.holds", &holds_, "1", "1 if all three hold: the weld would hold in reality", in);
+}
+
+void InverseDynamicsComponent::onEnterInitialization(double, double, double) {
+  if (method_ != 0 && method_ != 1) throw core::InvalidInputError("parameter 'id.method' must be 0 (NOC) or 1 (RNEA)");
+  if (baseAcceleration_ != 0 && baseAcceleration_ != 1)
+    throw core::InvalidInputError("parameter 'id.base_acceleration' must be 0 (input) or 1 (stance weld)");
+  const humanoid::HumanoidParameters p = modelParameters();
+  const auto method = method_ == 0 ? humanoid::IdMethod::noc : humanoid::IdMethod::rnea;
+  model_ = std::make_unique<humanoid::HumanoidModel>(p);
+  id_ = std::make_unique<humanoid::HumanoidInverseDynamics>(*model_, method);
+  weld_ = std::make_unique<humanoid::StanceWeld>(*model_);
+  if (p.idMode == humanoid::IdMode::thesis) {
+    if (baseAcceleration_ == 1)
+      throw core::InvalidInputError("id.base_acceleration = 1 needs physical mode (id.mode = 0)");
+    humanoid::HumanoidParameters physical = p;
+    physical.idMode = humanoid::IdMode::physical;
+    physicalModel_ = std::make_unique<humanoid::HumanoidModel>(physical);
+    physicalId_ = std::make_unique<humanoid::HumanoidInverseDynamics>(*physicalModel_, method);
+  }
+}
+
+void InverseDynamicsComponent::evaluateOutputs() {
+  const humanoid::FrameMotion c = toMotion(pelvis_, "pelvis");
+  const Eigen::Quaterniond quat(c.Q);
+  q_.head<4>() << quat.w(), quat.x(), quat.y(), quat.z();
+  q_.segment<3>(4) = c.position;
+  v_.head<3>() = c.omega;
+  v_.segment<3>(3) = c.velocity;
+  a_.head<3>() = c.alpha;
+  a_.segment<3>(3) = c.acceleration;
+  for (int j = 0; j < humanoid::kJoints; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    q_[7 + j] = joints_.q[k];
+    v_[6 + j] = joints_.v[k];
+    a_[6 + j] = joints_.a[k];
+  }
+  const bool stance[2] = {stance_[0] > 0.5, stance_[1] > 0.5};
+  if (baseAcceleration_ == 1) {
+    if (stance[0] == stance[1])
+      throw core::InvalidInputError("id.base_acceleration = 1 needs exactly one stance foot");
+    weld_->setBaseAcceleration(q_, v_, stance[0] ? humanoid::Side::left : humanoid::Side::right, a_);
+  }
+  id_->compute(q_, v_, a_, stance, result_);
+  if (physicalId_) physicalId_->compute(q_, v_, a_, stance, physical_);
+  const humanoid::InverseDynamicsResult& ground = physicalId_ ? physical_ : result_;
+  for (int j = 0; j < humanoid::kJoints; ++j) tau_[static_cast<std::size_t>(j)] = result_.tau[j];
+  for (int i = 0; i < 6; ++i) baseResidual_[static_cast<std::size_t>(i)] = result_.baseResidual[i];
+  bool normal = true, inside = true, friction = true;
+  Eigen::Vector3d f = Eigen::Vector3d::Zero(), zmp = Eigen::Vector3d::Zero();
+  for (int s = 0; s < 2; ++s) {
+    const humanoid::ContactWrench& w = ground.foot[s];
+    for (int i = 0; i < 3; ++i) {
+      wrench_[static_cast<std::size_t>(6 * s + i)] = w.moment[i];
+      wrench_[static_cast<std::size_t>(6 * s + 3 + i)] = w.force[i];
+    }
+    if (!w.active) continue;
+    normal = normal && w.normalPositive;
+    inside = inside && w.copInsideSole;
+    friction = friction && w.withinFriction;
+    // Centre of pressure of all stance feet: the force-weighted CoPs (the single CoP in single support).
+    if (w.normalPositive) {
+      zmp += w.force.z() * w.cop;
+      f += w.force;
+    }
+  }
+  if (f.z() > 0) zmp /= f.z();
+  else zmp.setConstant(std::nan(""));
+  for (int i = 0; i < 3; ++i) zmp_[static_cast<std::size_t>(i)] = zmp[i];
+  normalPositive_ = normal;
+  copInside_ = inside;
+  withinFriction_ = friction;
+  holds_ = normal && inside && friction;
+}
+
+}  // namespace mechsim::humanoid_plugin
