@@ -44,7 +44,8 @@ using DaeJacobianFunction =
 struct DaeOptions {
   double relativeTolerance = 1e-8;
   double absoluteTolerance = 1e-10;      // scalar, used unless the vector below is set
-  Eigen::VectorXd absoluteTolerances;    // per component (size n) when non-empty
+  Eigen::VectorXd absoluteTolerances;    // per component (size n) when non-empty; for a GGL system
+                                         // see GglDae::absoluteTolerances (loose on multipliers)
   bool suppressAlgebraicErrorControl = true;  // exclude algebraic components from the error test
   double maxStepSize = 0.0;              // 0: no limit
   double initialStepSize = 0.0;          // 0: IDA's own estimate
