@@ -4,3 +4,5 @@ add_library(mechsim::plugin_sdk ALIAS mechsim_plugin_sdk)
 target_include_directories(mechsim_plugin_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(mechsim_plugin_sdk PUBLIC mechsim::interfaces Boost::headers PRIVATE mechsim_warnings)
+# Linked statically into every plugin: keep its symbols out of the plugins' exported tables.
+set_target_properties(mechsim_plugin_sdk PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
