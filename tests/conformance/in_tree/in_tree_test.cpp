@@ -1,5 +1,6 @@
 // The conformance kit over every in-tree plugin: one test per plugin file and subject, registered at
-// start-up from the files in the build's plugin folder (MECHSIM_PLUGIN_DIR overrides it).
+// start-up from the files in the build's plugin folder (MECHSIM_PLUGIN_DIR overrides it). Run with
+// --gtest_filter=libmechsim_rus6.* to check one plugin.
 #include <gtest/gtest.h>
 
 #include <algorithm>
