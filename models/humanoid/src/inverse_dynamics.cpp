@@ -42,10 +42,8 @@ Eigen::VectorXd HumanoidInverseDynamics::bias(const Eigen::VectorXd& q, const Ei
   return noc_.b(vdot, wE_);
 }
 
-void HumanoidInverseDynamics::contactMonitors(Side s, const Eigen::Matrix3d& Q12, ContactWrench& w) const {
-  const HumanoidParameters& p = model_.parameters();
+void evaluateContact(const HumanoidParameters& p, const Eigen::Vector3d& S, const Eigen::Matrix3d& Q12, ContactWrench& w) {
   const Eigen::Vector3d n = Q12.transpose() * w.moment, f = Q12.transpose() * w.force;
-  const Eigen::Vector3d S = data_.p[static_cast<std::size_t>(model_.leg(s).ankleGhost)] + Q12 * model_.soleOffset();
   w.normalPositive = f.z() > 0.0;
   if (w.normalPositive) {
     const Eigen::Vector3d local(-n.y() / f.z(), n.x() / f.z(), 0.0);
@@ -117,7 +115,7 @@ void HumanoidInverseDynamics::compute(const Eigen::VectorXd& q, const Eigen::Vec
     const Eigen::Matrix<double, 6, 1> li = lambda.segment<6>(6 * i);
     r.tau -= (J_.transpose() * li).tail<kJoints>();
     r.baseResidual -= (J_.transpose() * li).head<6>();
-    contactMonitors(s, data_.R[static_cast<std::size_t>(model_.leg(s).foot)], w);
+    evaluateContact(model_.parameters(), S[i], data_.R[static_cast<std::size_t>(model_.leg(s).foot)], w);
     if (!w.normalPositive && r.warning.empty())
       r.warning = std::string("humanoid inverse dynamics: ") + sideName(s) + " foot would lift (f_z <= 0)";
   }

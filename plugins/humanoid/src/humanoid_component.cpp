@@ -115,7 +115,7 @@ HumanoidParameters HumanoidComponent::modelParameters() const {
 
 std::vector<ValueRef> HumanoidComponent::declareFrame(const std::string& prefix, const std::string& port,
                                                       Causality causality, FrameVariables& f, const std::string& what,
-                                                      const std::vector<ValueRef>& dependsOn) {
+                                                      const std::vector<ValueRef>& dependsOn, bool withAcceleration) {
   auto add = [&](const std::string& name, double* storage, const char* unit, const std::string& description) {
     return causality == Causality::input ? addInput(prefix + "." + name, storage, unit, what + ": " + description)
                                          : addOutput(prefix + "." + name, storage, unit, what + ": " + description,
@@ -130,12 +130,12 @@ std::vector<ValueRef> HumanoidComponent::declareFrame(const std::string& prefix,
   for (int i = 0; i < 6; ++i)
     twist.push_back(add(twistNames[i], &f.twist[static_cast<std::size_t>(i)], i < 3 ? "rad/s" : "m/s",
                         i < 3 ? "angular velocity (world)" : "velocity of the point (world)"));
-  for (int i = 0; i < 6; ++i)
+  for (int i = 0; i < (withAcceleration ? 6 : 0); ++i)
     rate.push_back(add(std::string(twistNames[i]) + ".dot", &f.twistRate[static_cast<std::size_t>(i)],
                        i < 3 ? "rad/s2" : "m/s2", i < 3 ? "angular acceleration (world)" : "acceleration of the point (world)"));
   addPort(port, causality, pose);
   addPort(port + "_rate", causality, twist);
-  addPort(port + "_acc", causality, rate);
+  if (withAcceleration) addPort(port + "_acc", causality, rate);
   std::vector<ValueRef> all = pose;
   all.insert(all.end(), twist.begin(), twist.end());
   all.insert(all.end(), rate.begin(), rate.end());

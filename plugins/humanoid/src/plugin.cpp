@@ -4,6 +4,7 @@
 #include "mechsim/humanoid_plugin/humanoid_mechanism.hpp"
 #include "mechsim/humanoid_plugin/ik_component.hpp"
 #include "mechsim/humanoid_plugin/inverse_dynamics_component.hpp"
+#include "mechsim/humanoid_plugin/plant_component.hpp"
 #include "mechsim/plugin.hpp"
 #include "mechsim/sdk/export.hpp"
 
@@ -33,6 +34,7 @@ const ComponentKind kKinds[] = {
     {GaitComponent::kKind, GaitComponent::kDescription, &create<GaitComponent>},
     {IkComponent::kKind, IkComponent::kDescription, &create<IkComponent>},
     {InverseDynamicsComponent::kKind, InverseDynamicsComponent::kDescription, &create<InverseDynamicsComponent>},
+    {PlantComponent::kKind, PlantComponent::kDescription, &create<PlantComponent>},
 };
 
 }  // namespace

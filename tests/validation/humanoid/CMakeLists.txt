@@ -7,3 +7,6 @@ mechsim_add_gtest(NAME test_humanoid_scenarios SOURCES test_scenarios.cpp)
 target_compile_definitions(test_humanoid_scenarios PRIVATE
   MECHSIM_BINARY="$<TARGET_FILE:mechsim>" MECHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_humanoid_scenarios mechsim mechsim_plugin_humanoid)
+if(TARGET mechsim_plugin_blocks)  # controller.pd22 of the walk scenario
+  add_dependencies(test_humanoid_scenarios mechsim_plugin_blocks)
+endif()

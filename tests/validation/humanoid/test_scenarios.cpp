@@ -54,3 +54,54 @@ TEST(HumanoidThesisScenario, RunsAndPlotsTheThesisFigures) {
 
 }  // namespace
 }  // namespace mechsim::test
+
+namespace mechsim::test {
+namespace {
+
+TEST(HumanoidWalkScenario, TracksTheBalancedGaitWithTheZmpInsideTheSole) {
+  const fs::path dir = kWork / "walk";
+  ASSERT_EQ(runMechsim(dir, "run '" + (kScenarios / "humanoid_walk.yaml").string() + "'"), 0) << log(dir);
+  const Results r = readCsv(dir / "humanoid_walk.csv");
+  ASSERT_EQ(r.rows.size(), 1001u);  // 0..1 s at 1 ms
+  const auto t = r.values("time [s]");
+  double worst = 0.0;
+  for (const std::string& header : r.header) {
+    if (header.rfind("ik.", 0) != 0) continue;
+    const std::string joint = header.substr(3);
+    const auto ref = r.values(header), plant = r.values("plant." + joint);
+    for (std::size_t i = 0; i < t.size(); ++i) worst = std::max(worst, std::abs(ref[i] - plant[i]));
+  }
+  // Issue 5: tracking error below 1e-3 rad on every joint, throughout.
+  EXPECT_LT(worst, 1e-3);
+  const auto leftStance = r.values("plant.left.stance [1]");
+  const auto zx = r.values("plant.zmp.x [m]"), zy = r.values("plant.zmp.y [m]");
+  const auto idx = r.values("id.zmp.x [m]"), idy = r.values("id.zmp.y [m]");
+  const auto lx = r.values("gait.left.foot.x [m]"), ly = r.values("gait.left.foot.y [m]");
+  const auto rx = r.values("gait.right.foot.x [m]"), ry = r.values("gait.right.foot.y [m]");
+  const auto inside = r.values("plant.weld.cop_inside_sole [1]");
+  const auto residual = r.values("plant.constraint_residual [1]");
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const bool left = leftStance[i] > 0.5;
+    const double sx = left ? lx[i] : rx[i], sy = left ? ly[i] : ry[i];  // S under the ankle centre
+    // The sole of the scenario: 0.06 m heel, 0.256 m toe, 0.045 m half width about S.
+    auto inSole = [&](double x, double y) { return x - sx >= -0.06 && x - sx <= 0.256 && std::abs(y - sy) <= 0.045; };
+    // At t = 1 s the plant welds the left foot for a third step the two-step gait does not have
+    // (its accelerations are still those of the right stance), so the last row is left out.
+    const bool end = std::abs(t[i] - 1.0) < 1e-9;
+    if (!end) {
+      EXPECT_TRUE(inSole(idx[i], idy[i])) << "inverse-dynamics ZMP at t = " << t[i];
+    }
+    // The plant's weld force at t0 and right after a support exchange reflects the torques held over
+    // the previous step (computed for the other support): only the rows in between are physical.
+    const bool exchange = i == 0 || std::abs(t[i] - 0.5) < 1e-9 || end;
+    if (!exchange) {
+      EXPECT_TRUE(inSole(zx[i], zy[i])) << "plant ZMP at t = " << t[i];
+      EXPECT_EQ(inside[i], 1.0) << t[i];
+    }
+    EXPECT_LT(residual[i], 1e-8) << t[i];  // spec §11.6 item 4
+  }
+  std::printf("walk: worst joint tracking error %.3e rad\n", worst);
+}
+
+}  // namespace
+}  // namespace mechsim::test

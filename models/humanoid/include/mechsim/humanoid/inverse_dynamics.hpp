@@ -21,6 +21,10 @@ struct ContactWrench {
   bool holds() const { return normalPositive && copInsideSole && withinFriction; }
 };
 
+// Fills w.cop and the weld flags from w.moment (about S) and w.force: CoP = S + Q12(−n_y/f_z, n_x/f_z, 0)
+// in the foot frame Q12, inside the sole rectangle of the parameters, friction cone of contact.friction.
+void evaluateContact(const HumanoidParameters& p, const Eigen::Vector3d& S, const Eigen::Matrix3d& Q12, ContactWrench& w);
+
 struct InverseDynamicsResult {
   Eigen::Matrix<double, kJoints, 1> tau;  // ν order 6 … 27, toe locking torques included
   Eigen::Matrix<double, 6, 1> baseResidual;  // [moment about c; force]
@@ -40,7 +44,6 @@ class HumanoidInverseDynamics {
   // b with the thesis-mode foot forces (or none).
   Eigen::VectorXd bias(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& vdot,
                        const bool thesisForce[2]);
-  void contactMonitors(Side s, const Eigen::Matrix3d& Q12, ContactWrench& w) const;
 
   const HumanoidModel& model_;
   IdMethod method_;

@@ -38,11 +38,11 @@ class HumanoidComponent : public sdk::ComponentBase {
   humanoid::HumanoidParameters modelParameters() const;
 
   // Declares `<prefix>.qw … <prefix>.z` (port `<port>`), `<prefix>.wx … .vz` (port `<port>_rate`)
-  // and `<prefix>.wx.dot … .vz.dot` (port `<port>_acc`) as inputs or outputs; returns the value
-  // references in that order. Outputs depend on `dependsOn`.
+  // and, if withAcceleration, `<prefix>.wx.dot … .vz.dot` (port `<port>_acc`) as inputs or outputs;
+  // returns the value references in that order. Outputs depend on `dependsOn`.
   std::vector<ValueRef> declareFrame(const std::string& prefix, const std::string& port, Causality causality,
                                      FrameVariables& frame, const std::string& what,
-                                     const std::vector<ValueRef>& dependsOn = {});
+                                     const std::vector<ValueRef>& dependsOn = {}, bool withAcceleration = true);
 
  private:
   struct ModelKey {

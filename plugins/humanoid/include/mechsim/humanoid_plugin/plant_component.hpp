@@ -1,0 +1,51 @@
+#pragma once
+// humanoid.plant: forward dynamics (spec §11) as a component. Input: the 22 joint torques `<joint>.tau`
+// (held over each step). The initial state (q, ν at t0) comes from the `init.*` inputs, read once at
+// exitInitialization (connect them to the gait and the IK; the outputs declare a dependence on them
+// so that the master sets them first). Each doStep re-initialises IDA from consistent values under
+// the new torques and integrates to t + h, switching the support at the step boundaries.
+// Outputs (state only): pelvis frame and ZYZ, joints and rates, stance ground wrench about S, ZMP,
+// weld flags, stance flags, constraint residual, |quat| − 1, energy, last impact velocity.
+#include <memory>
+
+#include "mechsim/humanoid/forward_dynamics.hpp"
+#include "mechsim/humanoid_plugin/humanoid_component.hpp"
+#include "mechsim/humanoid_plugin/joint_variables.hpp"
+
+namespace mechsim::humanoid_plugin {
+
+class PlantComponent final : public HumanoidComponent {
+ public:
+  static constexpr const char* kKind = "humanoid.plant";
+  static constexpr const char* kDescription =
+      "humanoid forward dynamics (spec 11): joint torques -> joint and pelvis states, ground wrench, ZMP, monitors";
+  PlantComponent();
+
+ private:
+  void onEnterInitialization(double tolerance, double startTime, double stopTime) override;
+  void onExitInitialization() override;
+  void step(double currentTime, double stepSize) override;
+  std::vector<double> saveInternalState() const override;
+  void restoreInternalState(const std::vector<double>& values) override;
+  void updateOutputs();
+  Eigen::VectorXd torques() const;
+
+  double rtol_ = 1e-8, atol_ = 1e-10, contactMode_ = 0, stepTime_ = 0.5, firstStance_ = 0;
+  std::array<double, humanoid::kJoints> tau_{};
+  FrameVariables initPelvis_;
+  JointVariables init_;
+  FrameVariables pelvis_;
+  std::array<double, 3> zyz_{};
+  JointVariables joints_;
+  std::array<double, 6> wrench_{};
+  std::array<double, 3> zmp_{};
+  double normalPositive_ = 1, copInside_ = 1, withinFriction_ = 1, holds_ = 1;
+  double stance_[2] = {0, 0};
+  double residual_ = 0, normError_ = 0, energy_ = 0, impact_ = 0;
+
+  std::unique_ptr<humanoid::HumanoidModel> model_;
+  std::unique_ptr<humanoid::HumanoidForwardDynamics> fd_;
+  double t0_ = 0.0;
+};
+
+}  // namespace mechsim::humanoid_plugin

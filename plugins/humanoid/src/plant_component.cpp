@@ -1,0 +1,156 @@
+#include "mechsim/humanoid_plugin/plant_component.hpp"
+
+#include <cmath>
+
+#include "mechsim/core/error.hpp"
+#include "mechsim/core/tree_kinematics.hpp"
+#include "mechsim/humanoid/inverse_dynamics.hpp"
+#include "mechsim/humanoid/zyz.hpp"
+
+namespace mechsim::humanoid_plugin {
+
+PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
+  declareModelParameters();
+  addParameter("fd.rtol", &rtol_, "1", "IDA relative tolerance");
+  addParameter("fd.atol", &atol_, "1", "IDA absolute tolerance of q and v");
+  addParameter("contact.mode", &contactMode_, "1", "0 = alternating stance weld, 1 = none (flight)");
+  addParameter("contact.step_time", &stepTime_, "s", "support exchange every step_time");
+  addParameter("contact.first_stance", &firstStance_, "1", "0 = left foot welded first, 1 = right");
+  const auto& names = jointNames();
+  std::vector<ValueRef> tau, iq, iv;
+  for (std::size_t j = 0; j < names.size(); ++j)
+    tau.push_back(addInput(names[j] + ".tau", &tau_[j], "N.m", "joint torque (a locked toe's adds to its lock)"));
+  addPort("tau", Causality::input, tau);
+  std::vector<ValueRef> init = declareFrame("init.pelvis", "init.pelvis", Causality::input, initPelvis_,
+                                            "initial pelvis (read at exitInitialization)", {}, false);
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    iq.push_back(addInput("init." + names[j], &init_.q[j], "rad", "initial joint angle (read at exitInitialization)"));
+    iv.push_back(addInput("init." + names[j] + ".dot", &init_.v[j], "rad/s", "initial joint rate (read at exitInitialization)"));
+  }
+  addPort("init.joints", Causality::input, iq);
+  addPort("init.joint_rates", Causality::input, iv);
+  init.insert(init.end(), iq.begin(), iq.end());
+  init.insert(init.end(), iv.begin(), iv.end());
+
+  declareFrame("pelvis", "pelvis", Causality::output, pelvis_, "pelvis point c", init, false);
+  addOutput("pelvis.phi", &zyz_[0], "rad", "pelvis ZYZ phi (psi = 0 and phi the whole yaw at theta = 0)", init);
+  addOutput("pelvis.theta", &zyz_[1], "rad", "pelvis ZYZ theta", init);
+  addOutput("pelvis.psi", &zyz_[2], "rad", "pelvis ZYZ psi", init);
+  std::vector<ValueRef> q, v;
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    q.push_back(addOutput(names[j], &joints_.q[j], "rad", "joint angle", init));
+    v.push_back(addOutput(names[j] + ".dot", &joints_.v[j], "rad/s", "joint rate", init));
+  }
+  addPort("joints", Causality::output, q);
+  addPort("joint_rates", Causality::output, v);
+  static const char* wrenchNames[] = {"nx", "ny", "nz", "fx", "fy", "fz"};
+  std::vector<ValueRef> w;
+  for (int i = 0; i < 6; ++i)
+    w.push_back(addOutput(std::string("ground.") + wrenchNames[i], &wrench_[static_cast<std::size_t>(i)],
+                          i < 3 ? "N.m" : "N", "weld wrench on the stance foot (moment about S; force; world)", init));
+  addPort("ground", Causality::output, w);
+  addPort("zmp", Causality::output,
+          {addOutput("zmp.x", &zmp_[0], "m", "ZMP = centre of pressure of the stance foot (world)", init),
+           addOutput("zmp.y", &zmp_[1], "m", "ZMP = centre of pressure of the stance foot (world)", init),
+           addOutput("zmp.z", &zmp_[2], "m", "ZMP = centre of pressure of the stance foot (world)", init)});
+  addOutput("weld.normal_positive", &normalPositive_, "1", "1 if the stance normal force is > 0", init);
+  addOutput("weld.cop_inside_sole", &copInside_, "1", "1 if the ZMP lies inside the sole rectangle", init);
+  addOutput("weld.within_friction", &withinFriction_, "1", "1 if |f_t| <= contact.friction f_n", init);
+  addOutput("weld.holds", &holds_, "1", "1 if all three hold: the weld would hold in reality", init);
+  addPort("stance", Causality::output,
+          {addOutput("left.stance", &stance_[0], "1", "1 while the left foot is welded", init),
+           addOutput("right.stance", &stance_[1], "1", "1 while the right foot is welded", init)});
+  addOutput("constraint_residual", &residual_, "1", "max |Phi|, |J nu| (m, rad, m/s, rad/s)", init);
+  addOutput("quat_norm_error", &normError_, "1", "|quat| - 1 (kept by the kinematics)", init);
+  addOutput("energy", &energy_, "J", "kinetic + potential energy", init);
+  addOutput("impact_velocity", &impact_, "m/s", "|J nu-| at the last support exchange", init);
+}
+
+void PlantComponent::onEnterInitialization(double, double startTime, double) {
+  if (contactMode_ != 0 && contactMode_ != 1) throw core::InvalidInputError("parameter 'contact.mode' must be 0 or 1");
+  if (firstStance_ != 0 && firstStance_ != 1) throw core::InvalidInputError("parameter 'contact.first_stance' must be 0 or 1");
+  if (!(rtol_ > 0) || !(atol_ > 0)) throw core::InvalidInputError("parameters 'fd.rtol' and 'fd.atol' must be > 0");
+  model_ = std::make_unique<humanoid::HumanoidModel>(modelParameters());
+  humanoid::ForwardDynamicsOptions o;
+  o.rtol = rtol_;
+  o.atol = atol_;
+  o.contact = contactMode_ == 0 ? humanoid::ContactMode::alternating : humanoid::ContactMode::none;
+  o.stepTime = stepTime_;
+  o.firstStance = firstStance_ == 0 ? humanoid::Side::left : humanoid::Side::right;
+  fd_ = std::make_unique<humanoid::HumanoidForwardDynamics>(*model_, o);
+  t0_ = startTime;
+}
+
+Eigen::VectorXd PlantComponent::torques() const {
+  return Eigen::Map<const Eigen::VectorXd>(tau_.data(), humanoid::kJoints);
+}
+
+void PlantComponent::onExitInitialization() {
+  const humanoid::FrameMotion c = toMotion(initPelvis_, "init.pelvis");
+  const Eigen::Quaterniond quat(c.Q);
+  Eigen::VectorXd q(humanoid::kNq), v(humanoid::kNv);
+  q.head<4>() << quat.w(), quat.x(), quat.y(), quat.z();
+  q.segment<3>(4) = c.position;
+  v << c.omega, c.velocity, Eigen::Map<const Eigen::VectorXd>(init_.v.data(), humanoid::kJoints);
+  q.tail<humanoid::kJoints>() = Eigen::Map<const Eigen::VectorXd>(init_.q.data(), humanoid::kJoints);
+  fd_->initialize(t0_, q, v, torques());
+  updateOutputs();
+}
+
+void PlantComponent::step(double t, double h) {
+  fd_->setInput(torques());
+  fd_->advanceTo(t + h);
+  updateOutputs();
+}
+
+void PlantComponent::updateOutputs() {
+  const Eigen::VectorXd q = fd_->q(), v = fd_->v();
+  humanoid::FrameMotion c;
+  c.Q = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  c.position = q.segment<3>(4);
+  c.omega = v.head<3>();
+  c.velocity = v.segment<3>(3);
+  fromMotion(c, pelvis_);
+  const Eigen::Vector3d zyz = humanoid::matrixToZyzInterface(c.Q, model_->parameters().zyzSingularTol).angles;
+  for (int i = 0; i < 3; ++i) zyz_[static_cast<std::size_t>(i)] = zyz[i];
+  for (int j = 0; j < humanoid::kJoints; ++j) {
+    joints_.q[static_cast<std::size_t>(j)] = q[7 + j];
+    joints_.v[static_cast<std::size_t>(j)] = v[6 + j];
+  }
+  const std::optional<humanoid::Side> st = fd_->stance();
+  stance_[0] = st == humanoid::Side::left;
+  stance_[1] = st == humanoid::Side::right;
+  humanoid::ContactWrench w;
+  if (st) {
+    const core::Vector6d g = fd_->system().groundWrench(q, fd_->lambda().head<6>());
+    w.active = true;
+    w.moment = g.head<3>();
+    w.force = g.tail<3>();
+    core::TreeData d(model_->tree());
+    core::forwardKinematics(model_->tree(), d, q);
+    const humanoid::LegPoints pts = humanoid::legPoints(*model_, d, *st);
+    humanoid::evaluateContact(model_->parameters(), pts.sole, d.R[static_cast<std::size_t>(model_->leg(*st).foot)], w);
+  }
+  for (int i = 0; i < 3; ++i) {
+    wrench_[static_cast<std::size_t>(i)] = w.moment[i];
+    wrench_[static_cast<std::size_t>(3 + i)] = w.force[i];
+    zmp_[static_cast<std::size_t>(i)] = w.cop[i];
+  }
+  normalPositive_ = w.normalPositive;
+  copInside_ = w.copInsideSole;
+  withinFriction_ = w.withinFriction;
+  holds_ = w.holds();
+  residual_ = fd_->constraintResidual();
+  normError_ = q.head<4>().norm() - 1.0;
+  energy_ = fd_->energy();
+  impact_ = fd_->impacts().empty() ? 0.0 : fd_->impacts().back().impactVelocity;
+}
+
+std::vector<double> PlantComponent::saveInternalState() const { return fd_->saveState(); }
+
+void PlantComponent::restoreInternalState(const std::vector<double>& values) {
+  fd_->restoreState(values);
+  updateOutputs();
+}
+
+}  // namespace mechsim::humanoid_plugin

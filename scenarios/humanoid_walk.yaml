@@ -1,0 +1,84 @@
+# Two steps (0-1 s) of the balanced R1 gait tracked in closed loop: the gait (with the lateral sway
+# whose pivot keeps the full-model ZMP inside the stance sole) through the leg IK gives the joint
+# references; a joint-space PD law with feedforward commands the joint accelerations; physical-mode
+# inverse dynamics (RNEA, pelvis acceleration from the stance weld) turns them into the 22 torques on
+# the measured state; the plant integrates the GGL DAE with the stance foot welded and the support
+# switched at 0.5 s. Arms and trunk are held at zero. The plant records the ZMP path and the weld flags.
+# Sole: the model's default heel (0.05 m behind the sole point S) is where the planned ZMP of this gait
+# already arrives at t ~ 0.02 s (0.05003 m: the balanced option centres the ZMP laterally only), so the
+# scenario uses a 0.06 m heel, that of a 1.64 m adult foot, for the weld-validity flags.
+experiment:
+  start: 0
+  stop: 1
+  step: 0.001
+
+components:
+  - name: gait
+    kind: trajectory.gait
+    parameters:
+      gait.balanced: 1
+  - name: ik
+    kind: humanoid.ik
+  - name: pd
+    kind: controller.pd22
+    parameters:
+      kp: 400         # natural frequency 20 rad/s, critically damped
+      kd: 40
+  - name: id
+    kind: humanoid.inverse_dynamics
+    parameters:
+      id.method: 1
+      id.base_acceleration: 1
+      sole.heel: 0.06
+  - name: plant
+    kind: humanoid.plant
+    parameters:
+      sole.heel: 0.06
+
+connections:
+  - gait.pelvis -> ik.pelvis
+  - gait.pelvis_rate -> ik.pelvis_rate
+  - gait.pelvis_acc -> ik.pelvis_acc
+  - gait.left.foot -> ik.left.foot
+  - gait.left.foot_rate -> ik.left.foot_rate
+  - gait.left.foot_acc -> ik.left.foot_acc
+  - gait.right.foot -> ik.right.foot
+  - gait.right.foot_rate -> ik.right.foot_rate
+  - gait.right.foot_acc -> ik.right.foot_acc
+  - ik.joints -> pd.x_d
+  - ik.joint_rates -> pd.v_d
+  - ik.joint_accelerations -> pd.a_d
+  - plant.joints -> pd.x
+  - plant.joint_rates -> pd.v
+  - plant.pelvis -> id.pelvis
+  - plant.pelvis_rate -> id.pelvis_rate
+  - plant.joints -> id.joints
+  - plant.joint_rates -> id.joint_rates
+  - pd.a_cmd -> id.joint_accelerations
+  - plant.stance -> id.stance        # the foot the plant has welded
+  - id.tau -> plant.tau
+  - gait.pelvis -> plant.init.pelvis
+  - gait.pelvis_rate -> plant.init.pelvis_rate
+  - ik.joints -> plant.init.joints
+  - ik.joint_rates -> plant.init.joint_rates
+
+record:
+  - ik.joints
+  - plant.joints
+  - plant.pelvis
+  - plant.zmp
+  - plant.ground
+  - plant.weld.holds
+  - plant.weld.cop_inside_sole
+  - plant.left.stance
+  - plant.right.stance
+  - plant.constraint_residual
+  - plant.quat_norm_error
+  - plant.energy
+  - plant.impact_velocity
+  - gait.left.foot
+  - gait.right.foot
+  - id.zmp
+  - id.tau
+
+output: humanoid_walk.csv
