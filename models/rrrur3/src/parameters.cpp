@@ -94,6 +94,22 @@ Parameters Parameters::thesis() {
   return p;
 }
 
+const std::vector<std::string>& Parameters::setNames() {
+  static const std::vector<std::string> names = {"default", "thesis"};
+  return names;
+}
+
+Parameters Parameters::named(const std::string& set) {
+  Parameters p = thesis();
+  if (set == "thesis") {
+    p.thesisZ57 = true;
+    p.platformCogAtCentre = true;
+  } else if (set != "default") {
+    throw core::InvalidInputError("rrrur3: unknown parameter set '" + set + "' (default, thesis)");
+  }
+  return p;
+}
+
 void Parameters::set(const std::string& name, double value) {
   requireFinite(name, value);
   if (name == "thesis_z57") { thesisZ57 = value != 0.0; return; }

@@ -36,6 +36,10 @@ struct Parameters {
 
   // Table 2.6.1 in SI with the spec's [D] defaults.
   static Parameters thesis();
+  // Named sets: "default" = thesis() (the spec's decisions); "thesis" = the thesis's own equations
+  // where they differ: the printed z57 lever (E17) and G5 at the platform centre (E24, eq. 3.2.5).
+  static const std::vector<std::string>& setNames();
+  static Parameters named(const std::string& set);
   // Sets one parameter by name (see above); throws InvalidInputError naming it if unknown/non-finite.
   void set(const std::string& name, double value);
   double get(const std::string& name) const;

@@ -1,0 +1,233 @@
+#include "mechsim/rrrur3_plugin/mechanism.hpp"
+
+#include <memory>
+
+#include "mechsim/core/rotations.hpp"
+#include "mechsim/rrrur3/forward_dynamics.hpp"
+#include "mechsim/rrrur3/inverse_dynamics.hpp"
+#include "mechsim/rrrur3/thesis_trajectory.hpp"
+#include "mechsim/rrrur3_plugin/rrrur3_component.hpp"
+#include "mechsim/sdk/guard.hpp"
+
+namespace mechsim::rrrur3_plugin {
+
+namespace {
+
+using namespace rrrur3;
+
+JointVector fixed18(const Eigen::VectorXd& v, const char* what) {
+  if (v.size() != 18) throw core::InvalidInputError(std::string(what) + " must have 18 entries");
+  return v;
+}
+
+Vector6d fixed6(const Eigen::VectorXd& v, const char* what) {
+  if (v.size() == 0) return Vector6d::Zero();
+  if (v.size() != 6) throw core::InvalidInputError(std::string(what) + " must have 6 entries (or none)");
+  return v;
+}
+
+// The DAE of §8.3 with the external load held at the mechanism's fe.* parameters.
+class DaeAdapter final : public DaeModel {
+ public:
+  DaeAdapter(const Model& model, const Vector6d& fe) : system_(model), dae_(system_) { system_.setExternalLoad(fe); }
+  int size() const noexcept override { return dae_.size(); }
+  int inputSize() const noexcept override { return 6; }
+  Eigen::VectorXd differentialIds() const override { return dae_.differentialIds(); }
+  Outcome residual(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, const Eigen::VectorXd& u,
+                   Eigen::VectorXd& r) const noexcept override {
+    return sdk::guardOutcome("rrrur3 DAE residual", [&] {
+      if (y.size() != size() || yp.size() != size() || u.size() != 6)
+        throw core::InvalidInputError("sizes must be y, y' = 60 and u = 6");
+      r.resize(size());
+      dae_.residual(t, y, yp, u, r);
+    });
+  }
+  Outcome consistentInitialValues(const JointState& j, const Eigen::VectorXd& u, Eigen::VectorXd& y,
+                                  Eigen::VectorXd& yp) const noexcept override {
+    return sdk::guardOutcome("rrrur3 consistent initial values", [&] {
+      dae_.consistentValues(0.0, fixed18(j.q, "q"), fixed18(j.v, "v"), fixed6(u, "u"), y, yp);
+    });
+  }
+  Outcome jointState(const Eigen::VectorXd& y, const Eigen::VectorXd& yp, JointState& j) const noexcept override {
+    return sdk::guardOutcome("rrrur3 joint state", [&] {
+      if (y.size() != size() || yp.size() != size()) throw core::InvalidInputError("y and y' must have 60 entries");
+      j.q = y.head(18);
+      j.v = y.segment(18, 18);
+      j.a = yp.segment(18, 18);
+    });
+  }
+  double constraintResidual(const Eigen::VectorXd& y) const noexcept override {
+    try {
+      return dae_.constraintResidual(y);
+    } catch (...) {
+      return NAN;
+    }
+  }
+  double energy(const Eigen::VectorXd& y) const noexcept override {
+    try {
+      return dae_.energy(y);
+    } catch (...) {
+      return NAN;
+    }
+  }
+
+ private:
+  ClosedLoopSystem system_;
+  core::GglDae dae_;
+};
+
+class Rrrur3Mechanism final : public Mechanism {
+ public:
+  Rrrur3Mechanism() : parameters_(Parameters::named("default")), model_(std::make_unique<Model>(parameters_)) {
+    d_.name = "rrrur3";
+    for (int k = 0; k < 18; ++k) {
+      const bool actuated = k % 6 == 1 || k % 6 == 2;
+      d_.positionCoordinates.push_back({jointName(k / 6, k % 6, "theta"), "rad", actuated});
+      d_.velocityCoordinates.push_back({jointName(k / 6, k % 6, "omega"), "rad/s", actuated});
+    }
+    for (const char* c : {"x", "y", "z"}) d_.taskCoordinates.push_back({std::string("platform.") + c, "m", false});
+    for (const char* c : {"alpha", "beta", "gamma"}) d_.taskCoordinates.push_back({std::string("platform.") + c, "rad", false});
+    for (int k = 0; k < 6; ++k) d_.efforts.push_back({torqueName(k), "N.m", true});
+    for (const char* c : {"fx", "fy", "fz"}) d_.externalLoads.push_back({std::string("fe.") + c, "N", false});
+    for (const char* c : {"mx", "my", "mz"}) d_.externalLoads.push_back({std::string("fe.") + c, "N.m", false});
+    d_.branchNames = {"chain1", "chain2", "chain3"};
+    d_.parameterSets = Parameters::setNames();
+  }
+
+  const MechanismDescription& description() const noexcept override { return d_; }
+
+  Outcome useParameterSet(const std::string& name) noexcept override {
+    return sdk::guardOutcome("useParameterSet", [&] { rebuild(Parameters::named(name)); });
+  }
+  Outcome setParameter(const std::string& name, double value) noexcept override {
+    return sdk::guardOutcome("setParameter", [&] {
+      if (name.rfind("fe.", 0) == 0) {
+        const std::vector<std::string> fe = {"fe.fx", "fe.fy", "fe.fz", "fe.mx", "fe.my", "fe.mz"};
+        const auto it = std::find(fe.begin(), fe.end(), name);
+        if (it == fe.end() || !std::isfinite(value)) throw core::InvalidInputError("unknown or non-finite '" + name + "'");
+        fe_[it - fe.begin()] = value;
+        dae_.reset();
+        return;
+      }
+      Parameters p = parameters_;
+      p.set(name, value);
+      rebuild(p);
+    });
+  }
+
+  Outcome inverseKinematics(const TaskState& task, const Branch& branch, JointState& joints) noexcept override {
+    return sdk::guardOutcome("inverseKinematics", [&] {
+      BranchCodes codes{0, 0, 0};
+      if (!branch.empty()) {
+        if (branch.size() != 3) throw core::InvalidInputError("branch must list 3 codes (chain1..chain3) or none");
+        for (int i = 0; i < 3; ++i) codes[i] = branch[i];
+      }
+      const Vector6d pose = fixed6(task.position, "task position");
+      if (task.position.size() != 6) throw core::InvalidInputError("task position must have 6 entries");
+      const PlatformMotion m = motionFromTask(pose, fixed6(task.velocity, "task velocity"),
+                                              fixed6(task.acceleration, "task acceleration"));
+      const JointVector q = rrrur3::inverseKinematics(*model_, m.pose, codes);
+      const JointVector qd = velocityIk(*model_, q, m.twist());
+      joints.q = q;
+      joints.v = qd;
+      joints.a = accelerationIk(*model_, q, qd, m.accelerations());
+    });
+  }
+
+  Outcome forwardKinematics(const JointState& joints, TaskState& task) noexcept override {
+    return sdk::guardOutcome("forwardKinematics", [&] {
+      const JointVector q = fixed18(joints.q, "q");
+      const auto frames = allFrames(*model_, q);
+      if (const double phi = closureResidual(frames).cwiseAbs().maxCoeff(); phi > 1e-9)
+        throw core::InvalidInputError("joint positions do not close the loops (|Phi| = " + std::to_string(phi) + ")");
+      const Eigen::Vector3d angles = core::matrixToZyz(frames[0].R17);  // throws near theta = 0
+      task.position.resize(6);
+      task.position << frames[0].P, angles;
+      if (joints.v.size() == 18) {
+        const Vector6d twist = chainJacobian(frames[0]) * joints.v.head(6);
+        task.velocity.resize(6);
+        task.velocity << twist.head<3>(), core::angularVelocityToZyzRates(angles, twist.tail<3>());
+      }
+    });
+  }
+
+  Outcome inverseDynamics(const JointState& joints, const Eigen::VectorXd& load, Efforts& efforts) noexcept override {
+    return sdk::guardOutcome("inverseDynamics", [&] {
+      const JointVector q = fixed18(joints.q, "q");
+      const JointVector v = joints.v.size() ? fixed18(joints.v, "v") : JointVector::Zero();
+      const JointVector a = joints.a.size() ? fixed18(joints.a, "a") : JointVector::Zero();
+      const NewtonEulerSolution& s = rrrur3::inverseDynamics(*model_, solver_, q, v, a, fixed6(load, "external load"));
+      efforts.actuated = s.tau;
+      efforts.reactions = s.reactions();
+      efforts.reactionNames = NewtonEulerSolution::reactionNames();
+    });
+  }
+
+  Outcome forwardDynamics(const JointState& joints, const Eigen::VectorXd& actuated, const Eigen::VectorXd& load,
+                          Eigen::VectorXd& a) noexcept override {
+    return sdk::guardOutcome("forwardDynamics", [&] {
+      ClosedLoopSystem system(*model_);
+      system.setExternalLoad(fixed6(load, "external load"));
+      if (actuated.size() != 6) throw core::InvalidInputError("actuated efforts must have 6 entries");
+      a = forwardAccelerations(*model_, system, fixed18(joints.q, "q"), fixed18(joints.v, "v"), actuated);
+    });
+  }
+
+  Outcome energy(const JointState& joints, double& value) noexcept override {
+    return sdk::guardOutcome("energy", [&] {
+      value = ClosedLoopSystem(*model_).energy(fixed18(joints.q, "q"), fixed18(joints.v, "v"));
+    });
+  }
+
+  const DaeModel* dae() noexcept override {
+    try {
+      if (!dae_) dae_ = std::make_unique<DaeAdapter>(*model_, fe_);
+      return dae_.get();
+    } catch (...) {
+      return nullptr;
+    }
+  }
+
+  std::vector<TaskState> samples() const override {
+    std::vector<TaskState> s;
+    const core::QuinticPoseTrajectory path = thesisTrajectory();
+    for (double t : {0.0, 0.8, 1.6, 2.2, 2.6}) {  // θ > 3°: FK's Z-Y-Z angles (β ≥ 0) are those of IK
+      const core::PoseTrajectoryPoint p = path.at(t);
+      s.push_back({p.position, p.velocity, p.acceleration});
+    }
+    Vector6d far, aside;
+    far << 0.0, 0.0, 0.60, 0.0, 0.0, 0.0;    // above the reach of links 2 and 3 (UnreachableReach)
+    aside << 0.5, 0.0, 0.2, 0.0, 0.0, 0.0;   // beside chain 1's 3R plane (UnreachableUPlane)
+    s.push_back({far, Vector6d::Zero(), Vector6d::Zero()});
+    s.push_back({aside, Vector6d::Zero(), Vector6d::Zero()});
+    return s;
+  }
+  int rejectedSamples() const noexcept override { return 2; }
+
+ private:
+  void rebuild(const Parameters& p) {
+    auto model = std::make_unique<Model>(p);  // validates before anything changes
+    dae_.reset();
+    model_ = std::move(model);
+    parameters_ = p;
+  }
+
+  MechanismDescription d_;
+  Parameters parameters_;
+  std::unique_ptr<Model> model_;
+  Vector6d fe_ = Vector6d::Zero();
+  NewtonEulerSolver solver_;
+  std::unique_ptr<DaeAdapter> dae_;
+};
+
+}  // namespace
+
+Mechanism* createMechanism() noexcept {
+  try {
+    return new Rrrur3Mechanism();
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+}  // namespace mechsim::rrrur3_plugin

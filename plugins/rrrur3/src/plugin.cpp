@@ -1,0 +1,39 @@
+// The rrrur3 plugin: the 3-RRRUR surgical parallel mechanism (docs/mechanisms/rrrur3.md).
+#include "mechsim/plugin.hpp"
+#include "mechsim/rrrur3_plugin/ik_component.hpp"
+#include "mechsim/rrrur3_plugin/inverse_dynamics_component.hpp"
+#include "mechsim/rrrur3_plugin/mechanism.hpp"
+#include "mechsim/rrrur3_plugin/plant_component.hpp"
+#include "mechsim/sdk/export.hpp"
+
+namespace mechsim::rrrur3_plugin {
+
+namespace {
+
+template <class T>
+Component* create() noexcept {
+  try {
+    return new T();
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+const ComponentKind kKinds[] = {
+    {IkComponent::kKind, IkComponent::kDescription, &create<IkComponent>},
+    {InverseDynamicsComponent::kKind, InverseDynamicsComponent::kDescription, &create<InverseDynamicsComponent>},
+    {PlantComponent::kKind, PlantComponent::kDescription, &create<PlantComponent>},
+};
+
+}  // namespace
+
+const PluginDescriptor* rrrur3Plugin() noexcept {
+  static const PluginDescriptor descriptor{kAbiMajor, kAbiMinor, "rrrur3", "1.0.0", kKinds,
+                                           static_cast<std::uint32_t>(sizeof(kKinds) / sizeof(kKinds[0])),
+                                           &createMechanism};
+  return &descriptor;
+}
+
+}  // namespace mechsim::rrrur3_plugin
+
+MECHSIM_EXPORT_PLUGIN(mechsim::rrrur3_plugin::rrrur3Plugin)
