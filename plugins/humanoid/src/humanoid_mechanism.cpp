@@ -43,10 +43,10 @@ HumanoidMechanism::HumanoidMechanism() : parameters_(humanoid::HumanoidParameter
   for (const char* c : {"pelvis.wx", "pelvis.wy", "pelvis.wz"}) d.velocityCoordinates.push_back({c, "rad/s", false});
   for (const char* c : {"pelvis.vx", "pelvis.vy", "pelvis.vz"}) d.velocityCoordinates.push_back({c, "m/s", false});
   for (const std::string& j : jointNames()) {
-    const bool toe = j.size() > 4 && j.compare(j.size() - 4, 4, ".toe") == 0;  // locked by default
-    d.positionCoordinates.push_back({j, "rad", !toe});
-    d.velocityCoordinates.push_back({j, "rad", !toe});
-    d.efforts.push_back({j + ".tau", "N.m", !toe});
+    // Every joint takes a torque; a locked toe's adds to its locking reaction (spec §11.1).
+    d.positionCoordinates.push_back({j, "rad", true});
+    d.velocityCoordinates.push_back({j, "rad", true});
+    d.efforts.push_back({j + ".tau", "N.m", true});
   }
   for (auto& v : d.velocityCoordinates)
     if (v.unit == "rad") v.unit = "rad/s";

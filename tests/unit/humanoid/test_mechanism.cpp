@@ -16,8 +16,8 @@ TEST(HumanoidMechanism, DescriptionSizes) {
   EXPECT_EQ(d.taskCoordinates.size(), 26u);
   EXPECT_EQ(d.efforts.size(), 22u);
   EXPECT_EQ(d.parameterSets, (std::vector<std::string>{"default", "thesis"}));
-  EXPECT_FALSE(d.positionCoordinates[13].actuated);  // left.toe, locked
-  EXPECT_TRUE(d.positionCoordinates[7].actuated);    // left.hip_pitch
+  EXPECT_TRUE(d.positionCoordinates[13].actuated);  // left.toe: locked, but its torque input adds to the lock
+  EXPECT_FALSE(d.positionCoordinates[4].actuated);  // pelvis.x
   ASSERT_NE(m.dae(), nullptr);
   EXPECT_EQ(m.dae()->size(), 29 + 28 + 2 * 8);  // q, ν, λ and μ of the weld (6) and the toe locks (2)
 }
