@@ -1,5 +1,6 @@
 #include "mechsim/rus6/simulation.hpp"
 
+#include <cmath>
 #include <sstream>
 
 namespace mechsim::rus6 {
@@ -24,9 +25,16 @@ ForwardSimulation::ForwardSimulation(const Model& model, ToolLoad load, TorqueFu
   options.initialStepSize = o.initialStepSize;
   Eigen::VectorXd ids(kSize);
   ids << dae_.differentialIds(), 1.0;
+  core::DaeJacobianFunction jacobian;
+  if (!o.torqueDependsOnState)
+    jacobian = [this](double t, double cj, core::ConstVectorRef y, core::ConstVectorRef yp, Eigen::MatrixXd& J) {
+      this->jacobian(t, cj, y, yp, J);
+    };
   integrator_ = std::make_unique<core::DaeIntegrator>(
       kSize, [this](double t, core::ConstVectorRef y, core::ConstVectorRef yp, core::VectorRef r) { residual(t, y, yp, r); },
-      ids, options);
+      ids, options, jacobian);
+  r0_.resize(kSize);
+  r1_.resize(kSize);
 }
 
 ForwardSimulation::~ForwardSimulation() = default;
@@ -35,6 +43,55 @@ void ForwardSimulation::residual(double t, core::ConstVectorRef y, core::ConstVe
   const Vector6d u = torque_(t, y.head(nq), y.segment(nq, nv));
   dae_.residual(t, y.head(kDaeSize), yp.head(kDaeSize), u, r.head(kDaeSize));
   r[kWork] = yp[kWork] - system_.inputPower(y.head(nq), y.segment(nq, nv), u);
+}
+
+void ForwardSimulation::jacobian(double t, double cj, core::ConstVectorRef y, core::ConstVectorRef yp,
+                                 Eigen::MatrixXd& J) const {
+  constexpr int v0 = nq, l0 = nq + nv, m0 = nq + nv + nc;
+  J.setZero(kSize, kSize);
+  residual(t, y, yp, r0_);
+  yPerturbed_ = y;
+  ypPerturbed_ = yp;
+  const double root = 1.4901161193847656e-08;  // √ε
+  // Perturbs columns `cols` together; `rows(col)` lists the rows each may reach.
+  auto differences = [&](const int* cols, int count, bool perLeg) {
+    double delta[kLegs];
+    for (int k = 0; k < count; ++k) {
+      const int j = cols[k];
+      delta[k] = root * std::max(1.0, std::abs(y[j]));
+      yPerturbed_[j] += delta[k];
+      ypPerturbed_[j] += cj * delta[k];
+    }
+    residual(t, yPerturbed_, ypPerturbed_, r1_);
+    for (int k = 0; k < count; ++k) {
+      const int j = cols[k];
+      if (perLeg) {  // leg k's rows: q̇, motion, Φ and Φ_v v blocks
+        for (int block : {0, v0, l0, m0}) J.block<3, 1>(block + 3 * k, j) = (r1_.segment<3>(block + 3 * k) - r0_.segment<3>(block + 3 * k)) / delta[k];
+      } else {
+        J.col(j) = (r1_ - r0_) / delta[k];
+      }
+      yPerturbed_[j] = y[j];
+      ypPerturbed_[j] = yp[j];
+    }
+  };
+  int cols[kLegs];
+  for (int offset : {0, v0})
+    for (int c = 0; c < 3; ++c) {
+      for (int i = 0; i < kLegs; ++i) cols[i] = offset + 3 * i + c;
+      differences(cols, kLegs, true);
+    }
+  for (int j = System::kPlatform; j < nq; ++j) differences(&j, 1, false);
+  for (int j = v0 + System::kPlatform; j < v0 + nv; ++j) differences(&j, 1, false);
+  // Linear parts: F_v ∋ −Jᵀλ, F_q ∋ Φ_qᵀμ, F_W = Ẇ − Σ t θ̇5 − tool power.
+  system_.constraintJacobians(y.head(nq), phiQ_, Jv_);
+  J.block(v0, l0, nv, nc) = -Jv_.transpose();
+  J.block(0, m0, nq, nc) = phiQ_.transpose();
+  J(kWork, kWork) = cj;
+  const Vector6d u = torque_(t, y.head(nq), y.segment(nq, nv));
+  for (int i = 0; i < kLegs; ++i) {
+    J(kWork, v0 + 3 * i) = -u[i];
+    J(kWork, v0 + 3 * i + 1) = J(kWork, v0 + 3 * i + 2) = 0.0;
+  }
 }
 
 void ForwardSimulation::consistentStart(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, double work) {

@@ -140,3 +140,35 @@ TEST(Rus6ForwardDynamics, AccelerationsUnderInverseDynamicsTorquesEqualIkAcceler
 }
 
 }  // namespace
+
+namespace {
+
+using namespace mechsim::rus6;
+using namespace mechsim::rus6::test;
+
+TEST(Rus6ForwardDynamics, StructuredJacobianMatchesPlainDifferenceQuotients) {
+  const Model model = makeModel();
+  const IkSolution ik = solveTrajectory(model, 4.5, AssemblyMode::B);
+  ForwardSimulation sim(model, {}, constantTorques(trajectoryTorques(model, 4.5, AssemblyMode::B)));
+  sim.start(4.5, ik);
+  Eigen::VectorXd y = sim.y(), yp = sim.yp();
+  y.tail(ForwardSimulation::kSize - ForwardSimulation::kDaeSize + 18).setConstant(0.3);  // nonzero μ and W
+  const double cj = 250.0;
+  Eigen::MatrixXd structured(ForwardSimulation::kSize, ForwardSimulation::kSize);
+  sim.jacobian(4.5, cj, y, yp, structured);
+  // Column by column: central differences along (e_j, cj e_j).
+  Eigen::MatrixXd plain(ForwardSimulation::kSize, ForwardSimulation::kSize);
+  Eigen::VectorXd rp(ForwardSimulation::kSize), rm(ForwardSimulation::kSize);
+  for (int j = 0; j < ForwardSimulation::kSize; ++j) {
+    const double h = 1e-6;
+    Eigen::VectorXd yP = y, ypP = yp, yM = y, ypM = yp;
+    yP[j] += h, ypP[j] += cj * h, yM[j] -= h, ypM[j] -= cj * h;
+    sim.residual(4.5, yP, ypP, rp);
+    sim.residual(4.5, yM, ypM, rm);
+    plain.col(j) = (rp - rm) / (2 * h);
+  }
+  // Forward differences (√ε steps) inside the structured one: ~1e-7 relative to the column scale.
+  EXPECT_LT((structured - plain).cwiseAbs().maxCoeff(), 1e-6 * plain.cwiseAbs().maxCoeff());
+}
+
+}  // namespace

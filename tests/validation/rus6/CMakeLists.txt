@@ -1,3 +1,10 @@
 mechsim_add_gtest(NAME rus6_validation_tests
   SOURCES trajectory_test.cpp ik_validation_test.cpp id_validation_test.cpp fd_validation_test.cpp
   LINK mechsim::rus6_model)
+# The tracking scenario through the `mechsim` program, when the host and both plugins are built.
+if(TARGET mechsim AND TARGET mechsim_plugin_blocks AND TARGET mechsim_plugin_rus6)
+  mechsim_add_gtest(NAME rus6_scenario_tests SOURCES scenario_test.cpp LINK mechsim::core)
+  add_dependencies(rus6_scenario_tests mechsim mechsim_plugin_blocks mechsim_plugin_rus6)
+  target_compile_definitions(rus6_scenario_tests PRIVATE MECHSIM_CLI="$<TARGET_FILE:mechsim>"
+    RUS6_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+endif()

@@ -26,6 +26,9 @@ struct SimulationOptions {
   double forceMultiplierTolerance = 1.0;
   double driftMultiplierTolerance = 1e-6;
   double maxStepSize = 0.0;          // 0: no limit
+  // True if the torque function reads q or v (feedback inside the residual): IDA then forms its
+  // Jacobian by plain difference quotients. Otherwise the structured Jacobian below is used.
+  bool torqueDependsOnState = false;
   // First step after a (re)start. IDA's own estimate from the tight tolerances is ~1e-20 s, where
   // the index-2 Newton iteration cannot converge.
   double initialStepSize = 1e-5;
@@ -72,14 +75,23 @@ class ForwardSimulation {
   const core::GglDae& dae() const noexcept { return dae_; }
   core::DaeStatistics statistics() const;
 
- private:
+  // F(t, y, y') of the integrated system (the GGL DAE plus the work row).
   void residual(double t, core::ConstVectorRef y, core::ConstVectorRef yp, core::VectorRef r) const;
+  // ∂F/∂y + cj ∂F/∂y': λ, μ and W columns exactly (F is linear in them), the leg columns by
+  // difference quotients perturbing the same coordinate of all six legs at once (a leg's
+  // coordinates reach only that leg's rows), the 13 platform columns one by one: 20 residual
+  // evaluations instead of 86.
+  void jacobian(double t, double cj, core::ConstVectorRef y, core::ConstVectorRef yp, Eigen::MatrixXd& J) const;
+
+ private:
   void consistentStart(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, double work);
 
   ForwardDynamicsSystem system_;
   core::GglDae dae_;
   TorqueFunction torque_;
   std::unique_ptr<core::DaeIntegrator> integrator_;
+  mutable Eigen::VectorXd r0_, r1_, yPerturbed_, ypPerturbed_;  // Jacobian scratch
+  mutable Eigen::MatrixXd phiQ_, Jv_;
 };
 
 }  // namespace mechsim::rus6

@@ -1,0 +1,94 @@
+// scenarios/rus6_tracking.yaml run by the `mechsim` program (issue 3): the computed-torque loop
+// tracks the thesis trajectory within 1e-4 m and 1e-3 rad over 10 s, keeps the constraints, and
+// gives bit-identical results on one and on two threads (§10 test 23).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mechsim/core/rotations.hpp"
+
+namespace {
+
+struct Csv {
+  std::map<std::string, std::size_t> column;  // name without the unit
+  std::vector<std::vector<double>> rows;
+  std::string text;
+  std::vector<double> operator()(const std::string& name) const {
+    const auto it = column.find(name);
+    EXPECT_NE(it, column.end()) << "no column " << name;
+    std::vector<double> values;
+    if (it == column.end()) return values;
+    for (const auto& r : rows) values.push_back(r[it->second]);
+    return values;
+  }
+};
+
+Csv readCsv(const std::filesystem::path& file) {
+  Csv csv;
+  std::ifstream in(file);
+  std::stringstream all;
+  all << in.rdbuf();
+  csv.text = all.str();
+  std::istringstream lines(csv.text);
+  std::string line, cell;
+  std::getline(lines, line);
+  std::istringstream header(line);
+  for (std::size_t k = 0; std::getline(header, cell, ','); ++k) csv.column[cell.substr(0, cell.find(" ["))] = k;
+  while (std::getline(lines, line)) {
+    std::istringstream row(line);
+    std::vector<double> values;
+    while (std::getline(row, cell, ',')) values.push_back(std::stod(cell));
+    csv.rows.push_back(values);
+  }
+  return csv;
+}
+
+Csv runScenario(int threads) {
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("rus6_tracking_" + std::to_string(threads) + "_" + std::to_string(::getpid()) + ".csv");
+  const std::string command = std::string(MECHSIM_CLI) + " run " + RUS6_SCENARIO_DIR + "/rus6_tracking.yaml -o " +
+                              out.string() + " --threads " + std::to_string(threads);
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  Csv csv = readCsv(out);
+  std::filesystem::remove(out);
+  return csv;
+}
+
+TEST(Rus6Scenario, TrackingStaysWithinTheIssueBoundsAndIsThreadIndependent) {
+  const Csv two = runScenario(2);
+  ASSERT_EQ(two.rows.size(), 10001u);  // 0 … 10 s at 1 ms
+  const char* axes[6] = {"x", "y", "z", "alpha", "beta", "gamma"};
+  const char* plantAxes[6] = {"x", "y", "z", "psi", "theta", "phi"};
+  std::vector<std::vector<double>> desired, actual;
+  for (int c = 0; c < 6; ++c) {
+    desired.push_back(two(std::string("traj.position.") + axes[c]));
+    actual.push_back(two(std::string("plant.platform.") + plantAxes[c]));
+  }
+  double position = 0, orientation = 0;
+  for (std::size_t k = 0; k < two.rows.size(); ++k) {
+    const Eigen::Vector3d rd(desired[0][k], desired[1][k], desired[2][k]), r(actual[0][k], actual[1][k], actual[2][k]);
+    const Eigen::Matrix3d Qd = mechsim::core::zyzToMatrix({desired[3][k], desired[4][k], desired[5][k]});
+    const Eigen::Matrix3d Q = mechsim::core::zyzToMatrix({actual[3][k], actual[4][k], actual[5][k]});
+    position = std::max(position, (rd - r).norm());
+    orientation = std::max(orientation, Eigen::AngleAxisd(Qd * Q.transpose()).angle());
+  }
+  // The issue's bounds for the README demo.
+  EXPECT_LT(position, 1e-4);
+  EXPECT_LT(orientation, 1e-3);
+  std::cout << "rus6_tracking: max position error " << position << " m, max orientation error " << orientation
+            << " rad\n";
+  double residual = 0;
+  for (double x : two("plant.constraint_residual")) residual = std::max(residual, x);
+  EXPECT_LT(residual, 1e-8);  // constraint drift over 10 000 steps at rtol 1e-8 (§10 test 21 scale)
+  // Only doStep runs in parallel and the plant's state fully determines its steps: bit-identical.
+  const Csv one = runScenario(1);
+  EXPECT_EQ(one.text, two.text);
+}
+
+}  // namespace
