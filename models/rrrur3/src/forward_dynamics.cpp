@@ -126,8 +126,13 @@ void Plant::restart(const Vector6d& tau) {
 
 void Plant::step(double h, const Vector6d& tau) {
   if (!(h > 0.0) || !tau.allFinite()) throw core::InvalidInputError("rrrur3 plant: need h > 0 and finite torques");
-  restart(tau);
-  advanceTo(t_ + h, tau);
+  const double t = t_ + h;
+  if (!running_ || (tau != tau_ && options_.restartOnInputChange)) restart(tau);
+  tau_ = tau;  // read by the residual
+  integrator_->advanceTo(t);
+  t_ = integrator_->time();
+  q_ = integrator_->y().head<18>();
+  v_ = integrator_->y().segment<18>(18);
 }
 
 void Plant::advanceTo(double t, const Vector6d& tau) {

@@ -16,6 +16,8 @@ PlantComponent::PlantComponent() : Rrrur3Component(kKind, kDescription) {
     addParameter(std::string(c < 6 ? "initial." : "initial_rate.") + task[c % 6], &initial_[c],
                  c < 3 ? "m" : c < 6 ? "rad" : c < 9 ? "m/s" : "rad/s",
                  "initial platform task coordinate (Z-Y-Z) or its rate; assembled by IK on the branch codes");
+  addParameter("restart_on_input_change", &restartOnInputChange_, "1",
+               "1: re-initialise IDA consistently when the torques change (spec 8.4); 0: integrate through");
   declareExternalLoad();
   std::vector<ValueRef> tau;
   for (int k = 0; k < 6; ++k)
@@ -47,6 +49,7 @@ void PlantComponent::onEnterInitialization(double tolerance, double, double) {
   tolerance_ = tolerance;
   rrrur3::PlantOptions options;
   if (tolerance > 0.0) options.relativeTolerance = tolerance;
+  options.restartOnInputChange = restartOnInputChange_ != 0.0;
   plant_ = std::make_unique<rrrur3::Plant>(model(), options);
 }
 
@@ -82,6 +85,7 @@ void PlantComponent::publish() {
 }
 
 std::vector<double> PlantComponent::saveInternalState() const {
+  plant_->requestRestart();  // a run resumed from this state restarts here, and so does this one
   std::vector<double> s(1 + 36);
   s[0] = plant_->time();
   Eigen::Map<JointVector>(s.data() + 1) = plant_->q();

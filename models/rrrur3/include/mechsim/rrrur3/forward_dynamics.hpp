@@ -55,11 +55,14 @@ struct PlantOptions {
   double velocityTolerance = 1e-8;   // rad/s
   double multiplierTolerance = 1.0;  // outside the error test; loose so the Newton test ignores eps/h² noise
   double maxStepSize = 0.0;  // 0: the communication step
+  // §8.4: re-initialise IDA consistently whenever τ changes (ZOH inputs jump at every step). If
+  // false, IDA continues through the jump (its error test handles it), which is much faster.
+  bool restartOnInputChange = true;
 };
 
-// Integrates the DAE. Every step() restarts IDA from the current (q, v) with consistent values
-// (§8.4: inputs change at communication points), so the state is (t, q, v) alone and a restored
-// state continues bit-identically.
+// Integrates the DAE. step() restarts IDA from the current (q, v) with consistent values when τ
+// changed (§8.4) or after restore(); a restored state therefore continues bit-identically as long
+// as the run it is compared with also restarted there (requestRestart()).
 class Plant {
  public:
   Plant(const Model& model, PlantOptions options = {}, const PlatformShares& shares = kEqualShares);
@@ -80,8 +83,10 @@ class Plant {
   double constraintResidual() const;
   double energy() const;
   PlatformPose platformPose() const { return system_.platformPose(q_); }
-  // Restores (t, q, v) saved from time(), q(), v().
+  // Restores (t, q, v) saved from time(), q(), v(); the next step restarts IDA.
   void restore(double t, const JointVector& q, const JointVector& v);
+  // The next step restarts IDA from (t, q, v) (call when saving a state to return to).
+  void requestRestart() noexcept { running_ = false; }
   const ClosedLoopSystem& system() const noexcept { return system_; }
   ClosedLoopSystem& system() noexcept { return system_; }
 

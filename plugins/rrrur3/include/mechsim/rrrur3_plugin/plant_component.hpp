@@ -32,6 +32,7 @@ class PlantComponent final : public Rrrur3Component {
   std::array<double, 36> joints_{};
   double residual_ = 0.0, energy_ = 0.0;
   double tolerance_ = 0.0;
+  double restartOnInputChange_ = 1.0;
   std::unique_ptr<rrrur3::Plant> plant_;
 };
 
