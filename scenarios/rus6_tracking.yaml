@@ -55,5 +55,17 @@ record:
   - plant.constraint_residual
   - plant.energy
   - plant.residual.norm
+  - plant.leg1.F9_w.x               # S-joint force of leg 1 in the plant (lambda) ...
+  - plant.leg1.F9_w.y
+  - plant.leg1.F9_w.z
+  - id.leg1.F9_w.x                  # ... and from inverse dynamics
+  - id.leg1.F9_w.y
+  - id.leg1.F9_w.z
+  - plant.leg1.sigma
+  - plant.leg2.sigma
+  - plant.leg3.sigma
+  - plant.leg4.sigma
+  - plant.leg5.sigma
+  - plant.leg6.sigma
 
 output: rus6_tracking.csv

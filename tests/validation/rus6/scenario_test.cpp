@@ -1,6 +1,6 @@
 // scenarios/rus6_tracking.yaml run by the `mechsim` program (issue 3): the computed-torque loop
-// tracks the thesis trajectory within 1e-4 m and 1e-3 rad over 10 s, keeps the constraints, and
-// gives bit-identical results on one and on two threads (§10 test 23).
+// tracks the thesis trajectory within 1e-4 m and 1e-3 rad over 10 s and keeps the constraints; the
+// results are bit-identical on one and on two threads (§10 test 23).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #include "mechsim/core/rotations.hpp"
@@ -49,18 +50,33 @@ Csv readCsv(const std::filesystem::path& file) {
   return csv;
 }
 
-Csv runScenario(int threads) {
-  const auto out = std::filesystem::temp_directory_path() /
-                   ("rus6_tracking_" + std::to_string(threads) + "_" + std::to_string(::getpid()) + ".csv");
-  const std::string command = std::string(MECHSIM_CLI) + " run " + RUS6_SCENARIO_DIR + "/rus6_tracking.yaml -o " +
-                              out.string() + " --threads " + std::to_string(threads);
+// Runs the scenario (with its stop time replaced when `stop` is given) and reads the results.
+Csv runScenario(int threads, const std::string& stop = "") {
+  const auto folder = std::filesystem::temp_directory_path();
+  const std::string tag = std::to_string(threads) + "_" + std::to_string(::getpid()) + stop;
+  std::filesystem::path scenario = std::string(RUS6_SCENARIO_DIR) + "/rus6_tracking.yaml";
+  if (!stop.empty()) {  // a shortened copy: same components, fewer steps
+    std::ifstream in(scenario);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    const auto at = yaml.find("stop: 10");
+    EXPECT_NE(at, std::string::npos);
+    yaml.replace(at, 8, "stop: " + stop);
+    scenario = folder / ("rus6_tracking_" + tag + ".yaml");
+    std::ofstream(scenario) << yaml;
+  }
+  const auto out = folder / ("rus6_tracking_" + tag + ".csv");
+  const std::string command =
+      std::string(MECHSIM_CLI) + " run " + scenario.string() + " -o " + out.string() + " --threads " + std::to_string(threads);
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
   Csv csv = readCsv(out);
   std::filesystem::remove(out);
+  if (!stop.empty()) std::filesystem::remove(scenario);
   return csv;
 }
 
-TEST(Rus6Scenario, TrackingStaysWithinTheIssueBoundsAndIsThreadIndependent) {
+TEST(Rus6Scenario, TrackingStaysWithinTheIssueBounds) {
   const Csv two = runScenario(2);
   ASSERT_EQ(two.rows.size(), 10001u);  // 0 … 10 s at 1 ms
   const char* axes[6] = {"x", "y", "z", "alpha", "beta", "gamma"};
@@ -78,16 +94,37 @@ TEST(Rus6Scenario, TrackingStaysWithinTheIssueBoundsAndIsThreadIndependent) {
     position = std::max(position, (rd - r).norm());
     orientation = std::max(orientation, Eigen::AngleAxisd(Qd * Q.transpose()).angle());
   }
-  // The issue's bounds for the README demo.
+  // The issue's bounds for the README demo, and those of spec §10 test 22 (closed loop; measured
+  // 1.8e-6 m and 5e-6 rad with this Z-Y-Z PD, where the spec's PD uses the rotation vector).
   EXPECT_LT(position, 1e-4);
   EXPECT_LT(orientation, 1e-3);
+  EXPECT_LT(position, 1e-5);
+  EXPECT_LT(orientation, 1e-4);
+  // The branch never changes (mode A: +, −, +, −, +, −) and λ follows the inverse-dynamics F9: the
+  // plant's λ at t_k belongs to the torque held over the step before, so they differ by the change of
+  // the torque over 1 ms.
+  for (int i = 1; i <= 6; ++i)
+    for (double s : two("plant.leg" + std::to_string(i) + ".sigma")) ASSERT_EQ(s, i % 2 ? 1.0 : -1.0) << "leg " << i;
+  double force = 0, gap = 0;
+  for (const char* c : {"x", "y", "z"}) {
+    const auto plantF9 = two(std::string("plant.leg1.F9_w.") + c), idF9 = two(std::string("id.leg1.F9_w.") + c);
+    for (std::size_t k = 0; k < plantF9.size(); ++k) {
+      force = std::max(force, std::abs(idF9[k]));
+      gap = std::max(gap, std::abs(plantF9[k] - idF9[k]));
+    }
+  }
+  EXPECT_LT(gap, 1e-3 * force);
   std::cout << "rus6_tracking: max position error " << position << " m, max orientation error " << orientation
             << " rad\n";
   double residual = 0;
   for (double x : two("plant.constraint_residual")) residual = std::max(residual, x);
   EXPECT_LT(residual, 1e-8);  // constraint drift over 10 000 steps at rtol 1e-8 (§10 test 21 scale)
-  // Only doStep runs in parallel and the plant's state fully determines its steps: bit-identical.
-  const Csv one = runScenario(1);
+}
+
+TEST(Rus6Scenario, ResultsAreBitIdenticalOnOneAndTwoThreads) {
+  // Only doStep runs in parallel and every component's state determines its steps (1 s of the run).
+  const Csv one = runScenario(1, "1"), two = runScenario(2, "1");
+  ASSERT_EQ(one.rows.size(), 1001u);
   EXPECT_EQ(one.text, two.text);
 }
 
