@@ -298,13 +298,14 @@ TEST(Rrrur3ForwardDynamics, ErrorsAndPlantStateRestore) {
   off[3] += 0.01;  // not assembled
   plant.initialize(0.0, off, s.qd, Vector6d::Zero());
   EXPECT_THROW(plant.step(1e-3, Vector6d::Zero()), core::ModelError);
-  // A restored state continues bit-identically.
+  // A restored state continues bit-identically (both runs restart IDA at the saved point).
   NewtonEulerSolver solver;
   const Vector6d tau = statics(model, solver, s.q, thesisExternalLoad()).tau;
   plant.initialize(0.0, s.q, s.qd, thesisExternalLoad());
   for (int k = 0; k < 5; ++k) plant.step(1e-3, tau);
   const double t = plant.time();
   const JointVector q = plant.q(), v = plant.v();
+  plant.requestRestart();  // as rrrur3.plant does on saveState
   for (int k = 0; k < 5; ++k) plant.step(1e-3, tau);
   const JointVector expected = plant.q();
   plant.restore(t, q, v);
