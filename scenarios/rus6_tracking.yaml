@@ -61,11 +61,11 @@ record:
   - id.leg1.F9_w.x                  # ... and from inverse dynamics
   - id.leg1.F9_w.y
   - id.leg1.F9_w.z
-  - plant.leg1.sigma
-  - plant.leg2.sigma
-  - plant.leg3.sigma
-  - plant.leg4.sigma
-  - plant.leg5.sigma
-  - plant.leg6.sigma
+  - plant.leg1.branch
+  - plant.leg2.branch
+  - plant.leg3.branch
+  - plant.leg4.branch
+  - plant.leg5.branch
+  - plant.leg6.branch
 
 output: rus6_tracking.csv

@@ -237,7 +237,7 @@ void validate(const Parameters& p) {
                                                 {"eps_U", p.eps.epsU}, {"eps_S", p.eps.epsS},
                                                 {"eps_II", p.eps.epsII}};
   for (const auto& [name, value] : eps)
-    if (!(value > 0)) fail(std::string(name) + " = " + number(value) + " must be > 0");
+    if (!(value > 0 && value < 1)) fail(std::string(name) + " = " + number(value) + " must lie in (0, 1) (a relative threshold)");
 }
 
 void requirePhysicalInertias(const Parameters& p) {

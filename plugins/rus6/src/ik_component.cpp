@@ -1,6 +1,7 @@
 // rus6.ik: platform pose, Z-Y-Z rates and accelerations in; all 36 joint positions, rates and
 // accelerations out (closed-form IK, rus6.md §5). Stateless: every output is direct feedthrough.
 #include "mechsim/rus6/joint_space.hpp"
+#include "mechsim/rus6/thesis_trajectory.hpp"
 #include "mechsim/rus6_plugin/components.hpp"
 #include "model_component.hpp"
 
@@ -38,7 +39,8 @@ class IkComponent final : public ModelComponent {
   }
   void step(double, double) override {}
 
-  rus6::Vector6d task_[3] = {rus6::Vector6d::Zero(), rus6::Vector6d::Zero(), rus6::Vector6d::Zero()};
+  // Start values: at rest at the home pose (0, 0, 0.3) m, inside the workspace.
+  rus6::Vector6d task_[3] = {rus6::thesisStartPose(), rus6::Vector6d::Zero(), rus6::Vector6d::Zero()};
   using Joints = Eigen::Matrix<double, rus6::kJointCoordinates, 1>;
   Joints joints_[3] = {Joints::Zero(), Joints::Zero(), Joints::Zero()};
   rus6::IkSolution ik_;

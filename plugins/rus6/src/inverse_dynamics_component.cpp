@@ -5,6 +5,7 @@
 #include "mechsim/core/error.hpp"
 #include "mechsim/rus6/inverse_dynamics.hpp"
 #include "mechsim/rus6/thesis_dynamics.hpp"
+#include "mechsim/rus6/thesis_trajectory.hpp"
 #include "mechsim/rus6_plugin/components.hpp"
 #include "model_component.hpp"
 
@@ -71,7 +72,8 @@ class InverseDynamicsComponent final : public ModelComponent {
   void step(double, double) override {}
 
   double formulation_ = 0, uAxis_ = 0;
-  rus6::Vector6d task_[3] = {rus6::Vector6d::Zero(), rus6::Vector6d::Zero(), rus6::Vector6d::Zero()};
+  // Start values: at rest at the home pose (0, 0, 0.3) m, inside the workspace.
+  rus6::Vector6d task_[3] = {rus6::thesisStartPose(), rus6::Vector6d::Zero(), rus6::Vector6d::Zero()};
   rus6::ToolLoad load_;
   rus6::DynamicsResult result_ = zeroResult();
   rus6::IkSolution ik_;

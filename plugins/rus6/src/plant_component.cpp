@@ -73,7 +73,7 @@ class PlantComponent final : public ModelComponent {
       const std::string leg = "leg" + std::to_string(i + 1);
       for (int c = 0; c < 3; ++c)
         addLocal(leg + ".F9_w." + "xyz"[c], &lambda_[3 * i + c], "N", "S-joint force rod -> platform, world (lambda)");
-      addLocal(leg + ".sigma", &sigma_[i], "1", "current branch sign (the plant never enforces a mode after t0)");
+      addLocal(leg + ".branch", &sigma_[i], "1", "current branch sign sigma (the plant never enforces a mode after t0)");
       addLocal(leg + ".cos_theta8", &cosTheta8_[i], "1", "|cos theta8| (U-joint margin)");
     }
   }

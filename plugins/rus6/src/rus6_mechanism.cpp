@@ -55,7 +55,10 @@ rus6::Vector6d taskPart(const Eigen::VectorXd& x, const char* what) {
   return x;
 }
 
-// The DaeModel view of the forward-dynamics system.
+// The DaeModel view of the forward-dynamics system. y holds the GGL multipliers μ scaled by
+// kDriftScale: μ is a velocity correction whose rounding noise in IDA's Newton iteration is ~eps/h²
+// at small steps, so an integrator that gives every component the same absolute tolerance (as the
+// conformance kit does) could not converge it unscaled.
 class Dae final : public DaeModel {
  public:
   explicit Dae(const Model& model) : system_(model, rus6::toolLoadOf(model.parameters())), dae_(system_) {}
@@ -67,7 +70,9 @@ class Dae final : public DaeModel {
     return sdk::guardOutcome("rus6 DAE residual", [&] {
       check(y, yp, u);
       r.resize(size());
-      dae_.residual(t, y, yp, u, r);
+      unscaled_ = y;
+      unscaled_.segment(kDrift, kC) /= kDriftScale;
+      dae_.residual(t, unscaled_, yp, u, r);
     });
   }
   Outcome consistentInitialValues(const JointState& joints, const Eigen::VectorXd& u, Eigen::VectorXd& y,
@@ -81,6 +86,7 @@ class Dae final : public DaeModel {
       rus6::ForwardDynamicsSystem::pack(ik, q, v, vdot);
       if (u.size() != rus6::kLegs) throw core::InvalidInputError("rus6 DAE: u must hold the 6 torques");
       dae_.consistentValues(0.0, q, v, u, y, yp);
+      y.segment(kDrift, kC) *= kDriftScale;
     });
   }
   Outcome jointState(const Eigen::VectorXd& y, const Eigen::VectorXd& yp, JointState& joints) const noexcept override {
@@ -104,8 +110,12 @@ class Dae final : public DaeModel {
     if (y.size() != size() || yp.size() != size() || u.size() != rus6::kLegs)
       throw core::InvalidInputError("rus6 DAE: y and y' need 85 entries and u 6");
   }
+  static constexpr int kC = rus6::ForwardDynamicsSystem::kConstraints;
+  static constexpr int kDrift = rus6::ForwardDynamicsSystem::kPositions + rus6::ForwardDynamicsSystem::kVelocities + kC;
+  static constexpr double kDriftScale = 1e-4;
   rus6::ForwardDynamicsSystem system_;
   core::GglDae dae_;
+  mutable Eigen::VectorXd unscaled_;
 };
 
 class Rus6Mechanism final : public Mechanism {

@@ -104,7 +104,7 @@ TEST(Rus6Scenario, TrackingStaysWithinTheIssueBounds) {
   // plant's λ at t_k belongs to the torque held over the step before, so they differ by the change of
   // the torque over 1 ms.
   for (int i = 1; i <= 6; ++i)
-    for (double s : two("plant.leg" + std::to_string(i) + ".sigma")) ASSERT_EQ(s, i % 2 ? 1.0 : -1.0) << "leg " << i;
+    for (double s : two("plant.leg" + std::to_string(i) + ".branch")) ASSERT_EQ(s, i % 2 ? 1.0 : -1.0) << "leg " << i;
   double force = 0, gap = 0;
   for (const char* c : {"x", "y", "z"}) {
     const auto plantF9 = two(std::string("plant.leg1.F9_w.") + c), idF9 = two(std::string("id.leg1.F9_w.") + c);
