@@ -4,7 +4,7 @@
 //
 // IDA continues across communication points (the held torques change the residual there); it is
 // restarted from the state (consistent v̇, λ for the current torques, quaternion projected to unit
-// norm) after initialization, after saveState and after restoreState, so that a run resumed from a
+// norm) at the first step, after saveState and after restoreState, so that a run resumed from a
 // saved state repeats the original bit for bit.
 #include <cmath>
 
@@ -96,7 +96,9 @@ class PlantComponent final : public ModelComponent {
     rus6::IkSolution ik;
     rus6::inverseKinematics(model(), m, branch(), rus6::IkLevel::velocity, ik);
     sim_->start(time(), ik);
-    restartPending_ = false;
+    // The torque inputs are set only after the initialization exchange has read this plant's
+    // outputs, so the first step restarts with consistent v̇, λ for the torques it actually gets.
+    restartPending_ = true;
     publish();
   }
 

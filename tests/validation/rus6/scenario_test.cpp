@@ -102,13 +102,13 @@ TEST(Rus6Scenario, TrackingStaysWithinTheIssueBounds) {
   EXPECT_LT(orientation, 1e-4);
   // The branch never changes (mode A: +, −, +, −, +, −) and λ follows the inverse-dynamics F9: the
   // plant's λ at t_k belongs to the torque held over the step before, so they differ by the change of
-  // the torque over 1 ms.
+  // the torque over 1 ms. Row 0 is skipped: the plant is initialized before it receives a torque.
   for (int i = 1; i <= 6; ++i)
     for (double s : two("plant.leg" + std::to_string(i) + ".branch")) ASSERT_EQ(s, i % 2 ? 1.0 : -1.0) << "leg " << i;
   double force = 0, gap = 0;
   for (const char* c : {"x", "y", "z"}) {
     const auto plantF9 = two(std::string("plant.leg1.F9_w.") + c), idF9 = two(std::string("id.leg1.F9_w.") + c);
-    for (std::size_t k = 0; k < plantF9.size(); ++k) {
+    for (std::size_t k = 1; k < plantF9.size(); ++k) {
       force = std::max(force, std::abs(idF9[k]));
       gap = std::max(gap, std::abs(plantF9[k] - idF9[k]));
     }
