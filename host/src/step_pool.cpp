@@ -18,14 +18,14 @@ StepPool::~StepPool() {
 // Takes indices until none is left. Tasks are coarse (a component's doStep), so a mutex per index
 // costs nothing measurable and keeps the hand-out simple.
 void StepPool::drain() {
-  for (;;) {
-    std::size_t i;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (next_ >= count_) return;
-      i = next_++;
-    }
-    (*task_)(i);
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (next_ < count_) {
+    const std::size_t i = next_++;
+    const auto* task = task_;
+    lock.unlock();
+    (*task)(i);
+    lock.lock();
+    if (++done_ == count_) finished_.notify_one();
   }
 }
 
@@ -39,14 +39,14 @@ void StepPool::run(std::size_t count, const std::function<void(std::size_t)>& ta
     task_ = &task;
     count_ = count;
     next_ = 0;
-    busyWorkers_ = workers_.size();
+    done_ = 0;
     ++batch_;
   }
   wake_.notify_all();
   drain();
   std::unique_lock<std::mutex> lock(mutex_);
-  finished_.wait(lock, [this] { return busyWorkers_ == 0; });
-  task_ = nullptr;
+  finished_.wait(lock, [this] { return done_ == count_; });
+  count_ = 0;  // a worker waking late finds nothing to take
 }
 
 void StepPool::work() {
@@ -59,10 +59,6 @@ void StepPool::work() {
       seen = batch_;
     }
     drain();
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (--busyWorkers_ == 0) finished_.notify_one();
-    }
   }
 }
 

@@ -32,8 +32,10 @@ class StepPool {
   std::condition_variable wake_, finished_;
   const std::function<void(std::size_t)>* task_ = nullptr;
   std::size_t count_ = 0;
-  std::size_t next_ = 0;        // next index to hand out (under mutex_)
-  std::size_t busyWorkers_ = 0; // workers still in the current batch
+  // Under mutex_: the next index to hand out and how many are done. The caller waits for the tasks,
+  // never for the workers, so a worker that wakes late (a loaded machine) costs nothing.
+  std::size_t next_ = 0;
+  std::size_t done_ = 0;
   std::uint64_t batch_ = 0;
   bool stopping_ = false;
 };
