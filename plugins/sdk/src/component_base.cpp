@@ -1,5 +1,6 @@
 #include "mechsim/sdk/component_base.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <sstream>
@@ -23,7 +24,7 @@ ComponentBase::ComponentBase(std::string kind, std::string description) {
 ValueRef ComponentBase::add(VariableInfo variable, double* storage) {
   variable.valueRef = static_cast<ValueRef>(bindings_.size());
   variable.start = *storage;
-  bindings_.push_back({storage});
+  bindings_.push_back({storage, false});
   info_.variables.push_back(std::move(variable));
   return info_.variables.back().valueRef;
 }
@@ -78,8 +79,12 @@ template <class Body>
 Status ComponentBase::guarded(const char* call, Body&& body) noexcept {
   try {
     message_.clear();
+    pendingWarning_.clear();
     body();
-    return Status::ok;
+    if (pendingWarning_.empty()) return Status::ok;
+    message_ = info_.kind + ": " + call + ": " + pendingWarning_;
+    pendingWarning_.clear();
+    return Status::warning;
   } catch (const std::exception& e) {
     return fail(Status::error, std::string(call) + ": " + e.what());
   } catch (...) {
@@ -110,7 +115,10 @@ Status ComponentBase::setReal(const ValueRef* refs, std::size_t count, const dou
       return fail(Status::error, os.str());
     }
   }
-  for (std::size_t i = 0; i < count; ++i) *bindings_[refs[i]].storage = values[i];
+  for (std::size_t i = 0; i < count; ++i) {
+    *bindings_[refs[i]].storage = values[i];
+    bindings_[refs[i]].set = true;
+  }
   outputsStale_ = true;
   message_.clear();
   return Status::ok;
@@ -119,7 +127,7 @@ Status ComponentBase::setReal(const ValueRef* refs, std::size_t count, const dou
 Status ComponentBase::refreshOutputs() noexcept {
   if (!outputsStale_ || phase_ != Phase::stepping) return Status::ok;
   Status s = guarded("evaluateOutputs", [&] { evaluateOutputs(); });
-  if (s == Status::ok) outputsStale_ = false;
+  if (succeeded(s)) outputsStale_ = false;
   return s;
 }
 
@@ -129,9 +137,10 @@ Status ComponentBase::getReal(const ValueRef* refs, std::size_t count, double* v
   for (std::size_t i = 0; i < count; ++i)
     if (refs[i] >= bindings_.size())
       return fail(Status::error, "getReal: unknown value reference " + std::to_string(refs[i]));
-  if (Status s = refreshOutputs(); s != Status::ok) return s;
+  const Status s = refreshOutputs();
+  if (!succeeded(s)) return s;
   for (std::size_t i = 0; i < count; ++i) values[i] = *bindings_[refs[i]].storage;
-  return Status::ok;
+  return s;
 }
 
 Status ComponentBase::enterInitialization(double tolerance, double startTime, double stopTime) noexcept {
@@ -142,7 +151,7 @@ Status ComponentBase::enterInitialization(double tolerance, double startTime, do
       !(tolerance >= 0.0))
     return fail(Status::error, "enterInitialization: need finite startTime <= stopTime and tolerance >= 0");
   Status s = guarded("enterInitialization", [&] { onEnterInitialization(tolerance, startTime, stopTime); });
-  if (s != Status::ok) return s;
+  if (!succeeded(s)) return s;
   time_ = startTime;
   phase_ = Phase::initialization;
   return Status::ok;
@@ -153,10 +162,11 @@ Status ComponentBase::exitInitialization() noexcept {
     return fail(Status::error, std::string("exitInitialization called in phase '") +
                                    phaseName(static_cast<int>(phase_)) + "'");
   Status s = guarded("exitInitialization", [&] { onExitInitialization(); });
-  if (s != Status::ok) return s;
+  if (!succeeded(s)) return s;
   phase_ = Phase::stepping;
   outputsStale_ = true;
-  return refreshOutputs();
+  const Status outputs = refreshOutputs();
+  return succeeded(outputs) ? std::max(s, outputs) : outputs;
 }
 
 Status ComponentBase::doStep(double currentTime, double stepSize) noexcept {
@@ -174,9 +184,9 @@ Status ComponentBase::doStep(double currentTime, double stepSize) noexcept {
       return fail(Status::error, os.str());
     }
   }
-  if (Status s = refreshOutputs(); s != Status::ok) return s;
+  if (Status s = refreshOutputs(); !succeeded(s)) return s;
   Status s = guarded("doStep", [&] { step(currentTime, stepSize); });
-  if (s != Status::ok) {
+  if (!succeeded(s)) {
     std::ostringstream os;
     os.precision(10);
     os << " (step from t = " << currentTime << " s, h = " << stepSize << " s)";
@@ -185,7 +195,7 @@ Status ComponentBase::doStep(double currentTime, double stepSize) noexcept {
   }
   time_ = currentTime + stepSize;
   outputsStale_ = true;
-  return Status::ok;
+  return s;
 }
 
 Status ComponentBase::terminate() noexcept {

@@ -58,6 +58,13 @@ class ComponentBase : public Component {
   virtual std::vector<double> saveInternalState() const { return {}; }
   virtual void restoreInternalState(const std::vector<double>& /*values*/) {}
 
+  // Makes the current hook's call return Status::warning with this message (the work is kept), e.g.
+  // a crank passing its dead centre during a step.
+  void warn(std::string message) { pendingWarning_ = std::move(message); }
+  // True once setReal has written this variable (so a named parameter set is only overridden by
+  // values the user actually gave, even when they equal another set's value).
+  bool isExplicitlySet(ValueRef ref) const { return ref < bindings_.size() && bindings_[ref].set; }
+
   Phase phase() const noexcept { return phase_; }
   double time() const noexcept { return time_; }
   const std::string& kind() const noexcept { return info_.kind; }
@@ -65,6 +72,7 @@ class ComponentBase : public Component {
  private:
   struct Binding {
     double* storage;
+    bool set = false;
   };
   ValueRef add(VariableInfo variable, double* storage);
   Status fail(Status status, std::string message) noexcept;
@@ -79,6 +87,7 @@ class ComponentBase : public Component {
   double firstStepSize_ = 0.0;
   bool outputsStale_ = true;
   std::string message_;
+  std::string pendingWarning_;
 };
 
 }  // namespace mechsim::sdk

@@ -1,0 +1,1 @@
+mechsim_add_gtest(NAME sdk_unit_tests SOURCES component_base_test.cpp LINK mechsim::plugin_sdk)

@@ -1,0 +1,135 @@
+// ComponentBase: lifecycle enforcement, refusal of bad values, warnings from hooks, explicit-set
+// tracking and save/restore, on a small integrator component x' = u.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "mechsim/sdk/component_base.hpp"
+
+namespace {
+
+using mechsim::Status;
+
+class Integrator : public mechsim::sdk::ComponentBase {
+ public:
+  Integrator() : ComponentBase("test.integrator", "x' = u") {
+    gainRef = addParameter("gain", &gain, "1", "input gain");
+    limitRef = addParameter("warn_above", &warnAbove, "1", "warn when |x| exceeds this");
+    inputRef = addInput("u", &u, "1", "rate");
+    outputRef = addOutput("x", &x, "1", "state");
+    doubledRef = addOutput("twice_u", &twiceU, "1", "2 u (feedthrough)", {inputRef});
+  }
+  using ComponentBase::isExplicitlySet;
+  mechsim::ValueRef gainRef, limitRef, inputRef, outputRef, doubledRef;
+
+ private:
+  void onEnterInitialization(double, double, double) override {
+    if (gain < 0) throw std::invalid_argument("parameter 'gain' must be >= 0");
+  }
+  void evaluateOutputs() override { twiceU = 2.0 * u; }
+  void step(double, double h) override {
+    x += gain * u * h;
+    if (std::abs(x) > warnAbove) warn("x = " + std::to_string(x) + " exceeds warn_above");
+  }
+  double gain = 1.0, warnAbove = 1e9, u = 0.0, x = 0.0, twiceU = 0.0;
+};
+
+double get(Integrator& c, mechsim::ValueRef ref) {
+  double value = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(mechsim::succeeded(c.getReal(&ref, 1, &value))) << c.lastMessage();
+  return value;
+}
+
+void set(Integrator& c, mechsim::ValueRef ref, double value) {
+  EXPECT_EQ(c.setReal(&ref, 1, &value), Status::ok) << c.lastMessage();
+}
+
+TEST(ComponentBase, OutOfOrderCallsReturnErrorAndNameThePhase) {
+  Integrator c;
+  EXPECT_EQ(c.doStep(0.0, 0.1), Status::error);
+  EXPECT_NE(c.lastMessage().find("doStep called in phase 'instantiated'"), std::string::npos) << c.lastMessage();
+  EXPECT_EQ(c.exitInitialization(), Status::error);
+  ASSERT_EQ(c.enterInitialization(0.0, 0.0, 1.0), Status::ok);
+  EXPECT_EQ(c.enterInitialization(0.0, 0.0, 1.0), Status::error);
+  ASSERT_EQ(c.exitInitialization(), Status::ok);
+  ASSERT_EQ(c.terminate(), Status::ok);
+  EXPECT_EQ(c.doStep(0.0, 0.1), Status::error);
+  double v = 1.0;
+  EXPECT_EQ(c.setReal(&c.inputRef, 1, &v), Status::error);
+}
+
+TEST(ComponentBase, RefusesNonFiniteValuesAndChangesNothing) {
+  Integrator c;
+  const mechsim::ValueRef refs[] = {c.gainRef, c.inputRef};
+  const double values[] = {2.0, std::numeric_limits<double>::infinity()};
+  EXPECT_EQ(c.setReal(refs, 2, values), Status::error);
+  EXPECT_NE(c.lastMessage().find("'u'"), std::string::npos) << c.lastMessage();
+  EXPECT_EQ(get(c, c.gainRef), 1.0);  // the finite element of the refused call was not written
+  EXPECT_FALSE(c.isExplicitlySet(c.gainRef));
+}
+
+TEST(ComponentBase, RefusesWritingOutputsAndFixedParametersWhileStepping) {
+  Integrator c;
+  ASSERT_EQ(c.enterInitialization(0.0, 0.0, 1.0), Status::ok);
+  ASSERT_EQ(c.exitInitialization(), Status::ok);
+  double v = 1.0;
+  EXPECT_EQ(c.setReal(&c.outputRef, 1, &v), Status::error);
+  EXPECT_EQ(c.setReal(&c.gainRef, 1, &v), Status::error);
+  EXPECT_NE(c.lastMessage().find("fixed after initialization"), std::string::npos) << c.lastMessage();
+}
+
+TEST(ComponentBase, HookExceptionsBecomeErrorStatusWithTheMessage) {
+  Integrator c;
+  set(c, c.gainRef, -1.0);
+  EXPECT_EQ(c.enterInitialization(0.0, 0.0, 1.0), Status::error);
+  EXPECT_NE(c.lastMessage().find("parameter 'gain' must be >= 0"), std::string::npos) << c.lastMessage();
+}
+
+TEST(ComponentBase, FeedthroughOutputsFollowInputsAtTheSameInstant) {
+  Integrator c;
+  ASSERT_EQ(c.enterInitialization(0.0, 0.0, 1.0), Status::ok);
+  ASSERT_EQ(c.exitInitialization(), Status::ok);
+  set(c, c.inputRef, 3.0);
+  EXPECT_EQ(get(c, c.doubledRef), 6.0);
+  EXPECT_EQ(c.info().variables[c.doubledRef].dependsOn, std::vector<mechsim::ValueRef>{c.inputRef});
+}
+
+TEST(ComponentBase, WarnFromAStepReturnsWarningAndKeepsTheStep) {
+  Integrator c;
+  set(c, c.limitRef, 0.15);
+  ASSERT_EQ(c.enterInitialization(0.0, 0.0, 1.0), Status::ok);
+  ASSERT_EQ(c.exitInitialization(), Status::ok);
+  set(c, c.inputRef, 1.0);
+  EXPECT_EQ(c.doStep(0.0, 0.1), Status::ok);
+  EXPECT_EQ(c.doStep(0.1, 0.1), Status::warning);
+  EXPECT_NE(c.lastMessage().find("exceeds warn_above"), std::string::npos) << c.lastMessage();
+  EXPECT_DOUBLE_EQ(get(c, c.outputRef), 0.2);
+  EXPECT_EQ(c.doStep(0.2, 0.1), Status::warning);  // still above: warned again
+}
+
+TEST(ComponentBase, TracksExplicitlySetVariables) {
+  Integrator c;
+  EXPECT_FALSE(c.isExplicitlySet(c.gainRef));
+  set(c, c.gainRef, 1.0);  // the same as the start value, but given by the user
+  EXPECT_TRUE(c.isExplicitlySet(c.gainRef));
+  EXPECT_FALSE(c.isExplicitlySet(c.limitRef));
+}
+
+TEST(ComponentBase, RestoreStateRepeatsStepsBitForBit) {
+  Integrator c;
+  ASSERT_EQ(c.enterInitialization(0.0, 0.0, 1.0), Status::ok);
+  ASSERT_EQ(c.exitInitialization(), Status::ok);
+  set(c, c.inputRef, 0.3);
+  ASSERT_EQ(c.doStep(0.0, 0.1), Status::ok);
+  mechsim::ComponentState saved;
+  ASSERT_EQ(c.saveState(saved), Status::ok);
+  ASSERT_EQ(c.doStep(0.1, 0.1), Status::ok);
+  const double first = get(c, c.outputRef);
+  ASSERT_EQ(c.restoreState(saved), Status::ok);
+  ASSERT_EQ(c.doStep(0.1, 0.1), Status::ok);
+  EXPECT_EQ(get(c, c.outputRef), first);
+}
+
+}  // namespace
