@@ -1,12 +1,15 @@
 # Two steps (0-1 s) of the balanced R1 gait tracked in closed loop: the gait (with the lateral sway
-# whose pivot keeps the full-model ZMP inside the stance sole) through the leg IK gives the joint
-# references; a joint-space PD law with feedforward commands the joint accelerations; physical-mode
-# inverse dynamics (RNEA, pelvis acceleration from the stance weld) turns them into the 22 torques on
-# the measured state; the plant integrates the GGL DAE with the stance foot welded and the support
-# switched at 0.5 s. Arms and trunk are held at zero. The plant records the ZMP path and the weld flags.
-# Sole: the model's default heel (0.05 m behind the sole point S) is where the planned ZMP of this gait
-# already arrives at t ~ 0.02 s (0.05003 m: the balanced option centres the ZMP laterally only), so the
-# scenario uses a 0.06 m heel, that of a 1.64 m adult foot, for the weld-validity flags.
+# whose amplitude maximises the smallest distance of the full-model ZMP from the stance sole's edges)
+# through the leg IK gives the joint references; a joint-space PD law with feedforward commands the
+# joint accelerations; physical-mode inverse dynamics (RNEA, pelvis acceleration from the stance weld)
+# turns them into the 22 torques on the measured state; the plant integrates the GGL DAE with the
+# stance foot welded and the support switched at 0.5 s. Arms and trunk are held at zero.
+# ZMP path: id.zmp is the ZMP of the torques computed at each instant on the measured state (the
+# planned one plus the PD correction); plant.zmp is that of the weld force the plant carries under
+# those torques (a feedthrough output, so it answers the torques of the same instant, also at t0 and
+# at the support exchanges). Both use the model's default sole (heel 0.05 m behind S, toe 0.256 m
+# ahead, half width 0.045 m); the balanced sway keeps the ZMP about 0.5 mm inside its nearest edge
+# (the heel, at t ~ 0.02 s after each exchange, and the sides).
 experiment:
   start: 0
   stop: 1
@@ -29,11 +32,8 @@ components:
     parameters:
       id.method: 1
       id.base_acceleration: 1
-      sole.heel: 0.06
   - name: plant
     kind: humanoid.plant
-    parameters:
-      sole.heel: 0.06
 
 connections:
   - gait.pelvis -> ik.pelvis
@@ -78,7 +78,9 @@ record:
   - plant.impact_velocity
   - gait.left.foot
   - gait.right.foot
+  - plant.zmp.defined
   - id.zmp
+  - id.zmp.defined
   - id.tau
 
 output: humanoid_walk.csv

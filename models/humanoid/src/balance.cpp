@@ -1,5 +1,6 @@
 #include "mechsim/humanoid/balance.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mechsim::humanoid {
@@ -15,6 +16,7 @@ ZmpExcursion zmpExcursion(const HumanoidModel& model, const GaitParameters& gp, 
   z.insideSole = true;
   z.minForward = INFINITY;
   z.maxForward = -INFINITY;
+  z.minMargin = INFINITY;
   const int n = static_cast<int>(std::floor(gait.endTime() / dt + 1e-9));
   Eigen::VectorXd q, v, a;
   InverseDynamicsResult r;
@@ -31,18 +33,19 @@ ZmpExcursion zmpExcursion(const HumanoidModel& model, const GaitParameters& gp, 
     // Flat foot: the sole point S is straight below the ankle centre on z = 0.
     const Eigen::Vector3d S(g.ankle[st].position.x(), g.ankle[st].position.y(), 0.0);
     const Eigen::Vector3d e = w.cop - S;
-    z.maxLateral = std::max(z.maxLateral, std::isfinite(e.y()) ? std::abs(e.y()) : INFINITY);
-    z.minForward = std::min(z.minForward, e.x());
-    z.maxForward = std::max(z.maxForward, e.x());
+    z.maxLateral = std::max(z.maxLateral, w.copDefined ? std::abs(e.y()) : INFINITY);
+    z.minForward = std::min(z.minForward, w.copDefined ? e.x() : -INFINITY);
+    z.maxForward = std::max(z.maxForward, w.copDefined ? e.x() : INFINITY);
+    z.minMargin = std::min(z.minMargin, w.soleMargin);
     z.insideSole = z.insideSole && w.normalPositive && w.copInsideSole;
   }
   return z;
 }
 
 double balancedSwayPivot(const HumanoidModel& model, GaitParameters gp, double dt) {
-  auto cost = [&](double A) {
+  auto cost = [&](double A) {  // minimised
     gp.swayPivot = A;
-    return zmpExcursion(model, gp, dt).maxLateral;
+    return -zmpExcursion(model, gp, dt).minMargin;
   };
   const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
   double lo = 0.0, hi = 2.0 * gp.lateralHalfWidth;

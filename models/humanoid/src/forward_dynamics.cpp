@@ -53,11 +53,20 @@ void HumanoidForwardDynamics::initialize(double t0, const Eigen::VectorXd& q, co
                                          const Eigen::VectorXd& u) {
   if (q.size() != kNq || v.size() != kNv || u.size() != kJoints)
     throw core::InvalidInputError("humanoid forward dynamics: initialize needs q (29), v (28), u (22)");
+  if (!q.allFinite() || !v.allFinite() || !u.allFinite() || !(q.head<4>().norm() > 1e-6))
+    throw core::InvalidInputError("humanoid forward dynamics: initialize needs a finite state, inputs and a pelvis "
+                                  "quaternion of norm > 1e-6");
   u_ = u;
+  // Positions onto the constraints: the locks are coordinates, the weld is taken where the foot is.
+  Eigen::VectorXd q0 = q;
+  q0.head<4>().normalize();
+  for (Side s : {Side::left, Side::right})
+    if (model_.toeLocked(s)) q0[model_.leg(s).v0 + 6 + 1] = model_.toeLockValue(s);  // q has one entry more than ν
+  initialPositionCorrection_ = (q0 - q).cwiseAbs().maxCoeff();
   const std::optional<Side> stance = scheduledStance(t0);
   WeldTarget target;
   if (stance) {
-    core::forwardKinematics(model_.tree(), data_, q);
+    core::forwardKinematics(model_.tree(), data_, q0);
     target = StanceWeld(model_).pose(data_, *stance);
   }
   system_.setSupport(stance, target);
@@ -73,7 +82,32 @@ void HumanoidForwardDynamics::initialize(double t0, const Eigen::VectorXd& q, co
       },
       dae_.differentialIds(), o);
   impacts_.clear();
-  reinitialize(t0, q, v);
+  initialProjection_ = ImpactReport{};
+  initialProjection_.time = t0;
+  if (stance) initialProjection_.stance = *stance;
+  reinitialize(t0, q0, projectVelocity(q0, v, initialProjection_));
+}
+
+Eigen::VectorXd HumanoidForwardDynamics::projectVelocity(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                                         ImpactReport& report) const {
+  Eigen::MatrixXd M, phiQ, J;
+  system_.massMatrix(q, M);
+  system_.constraintJacobians(q, phiQ, J);
+  // ν⁺ = ν − M⁻¹Jᵀ (J M⁻¹ Jᵀ)⁻¹ J ν: the closest ν in the kinetic metric with J ν⁺ = 0.
+  const Eigen::LLT<Eigen::MatrixXd> llt(M);
+  const Eigen::MatrixXd MinvJt = llt.solve(J.transpose());
+  const Eigen::VectorXd Jv = J * v;
+  const Eigen::VectorXd vPlus = J.rows() ? Eigen::VectorXd(v - MinvJt * (J * MinvJt).ldlt().solve(Jv)) : v;
+  report.impactVelocity = Jv.norm();
+  report.kineticEnergyLoss = 0.5 * (v.dot(M * v) - vPlus.dot(M * vPlus));
+  return vPlus;
+}
+
+Eigen::VectorXd HumanoidForwardDynamics::lambdaUnder(const Eigen::VectorXd& u) const {
+  if (!ida_) throw core::InvalidInputError("humanoid forward dynamics: lambdaUnder before initialize");
+  Eigen::VectorXd vdot, lambda;
+  dae_.accelerations(time(), q(), v(), u, vdot, lambda);
+  return lambda;
 }
 
 void HumanoidForwardDynamics::reinitialize(double t, Eigen::VectorXd q, Eigen::VectorXd v) {
@@ -99,19 +133,10 @@ void HumanoidForwardDynamics::switchSupport() {
   const Side next = other(*system_.stance());
   core::forwardKinematics(model_.tree(), data_, q);
   system_.setSupport(next, StanceWeld(model_).pose(data_, next));
-  Eigen::MatrixXd M, phiQ, J;
-  system_.massMatrix(q, M);
-  system_.constraintJacobians(q, phiQ, J);
-  // ν⁺ = ν⁻ − M⁻¹Jᵀ (J M⁻¹ Jᵀ)⁻¹ J ν⁻: the closest ν in the kinetic metric with J ν⁺ = 0.
-  const Eigen::LLT<Eigen::MatrixXd> llt(M);
-  const Eigen::MatrixXd MinvJt = llt.solve(J.transpose());
-  const Eigen::VectorXd Jv = J * vMinus;
-  const Eigen::VectorXd vPlus = vMinus - MinvJt * (J * MinvJt).ldlt().solve(Jv);
   ImpactReport r;
   r.time = time();
   r.stance = next;
-  r.impactVelocity = Jv.norm();
-  r.kineticEnergyLoss = 0.5 * (vMinus.dot(M * vMinus) - vPlus.dot(M * vPlus));
+  const Eigen::VectorXd vPlus = projectVelocity(q, vMinus, r);
   impacts_.push_back(r);
   reinitialize(time(), q, vPlus);
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "mechsim/core/error.hpp"
 
@@ -29,11 +31,45 @@ Scalar3 cosine(double amp, double period, double tau) {
   return {-amp * std::cos(k * tau), amp * k * std::sin(k * tau), amp * k * k * std::cos(k * tau)};
 }
 
+// Physically meaningful ranges. Gravity: from a small moon to ten Earth gravities. The IPM exponent
+// w·T*: the pendulum solution x0 cosh(wτ) − (ẋ0/w) sinh(wτ) cancels terms of size e^{wT*}, so past
+// e^20 ≈ 5e8 it has lost more than 8 of its 16 digits (R1 default: wT_s = 1.82).
+constexpr double kMaxGravity = 100.0, kMaxIpmExponent = 20.0;
+
+void require(bool ok, const std::string& key, double value, const char* range) {
+  if (ok) return;
+  std::ostringstream os;
+  os.precision(10);
+  os << "humanoid gait: parameter '" << key << "' = " << value << " out of range: " << range;
+  throw core::InvalidInputError(os.str());
+}
+
+bool finite(const FrameMotion& f) {
+  return f.Q.allFinite() && f.position.allFinite() && f.omega.allFinite() && f.velocity.allFinite() &&
+         f.alpha.allFinite() && f.acceleration.allFinite();
+}
+
 }  // namespace
 
-Gait::Gait(GaitParameters p) : p_(p), w_(std::sqrt(p.gravity / p.zh)) {
-  if (!(p_.T > 0) || !(p_.stepTime > 0) || p_.nSteps < 1 || !(p_.zh > 0) || !(p_.gravity > 0))
-    throw core::InvalidInputError("humanoid gait: gait.T, gait.step_time, gait.z_h, gravity must be > 0 and gait.n_steps >= 1");
+Gait::Gait(GaitParameters p) : p_(p), w_(0.0) {
+  require(p_.gravity > 0 && p_.gravity <= kMaxGravity, "gravity", p_.gravity, "(0, 100] m/s2 (the IPM needs g > 0)");
+  require(p_.zh > 0, "gait.z_h", p_.zh, "> 0 m");
+  require(p_.T > 0, "gait.T", p_.T, "> 0 s");
+  require(p_.stepTime > 0, "gait.step_time", p_.stepTime, "> 0 s");
+  require(p_.nSteps >= 1, "gait.n_steps", p_.nSteps, ">= 1");
+  require(p_.ls >= 0, "gait.l_s", p_.ls, ">= 0 m");
+  require(p_.hf >= 0, "gait.h_f", p_.hf, ">= 0 m");
+  require(p_.lateralHalfWidth >= 0, "gait.lateral_half_width", p_.lateralHalfWidth, ">= 0 m");
+  w_ = std::sqrt(p_.gravity / p_.zh);
+  const bool r0 = p_.mode == GaitMode::R0;
+  const double wT = w_ * (r0 ? p_.T : p_.stepTime);
+  if (!(wT <= kMaxIpmExponent)) {
+    std::ostringstream os;
+    os << "humanoid gait: the IPM exponent w·T* = sqrt(gravity / gait.z_h) · " << (r0 ? "gait.T" : "gait.step_time")
+       << " = " << wT << " exceeds " << kMaxIpmExponent
+       << " (the pendulum solution would lose its precision); reduce gravity or the step time, or raise gait.z_h";
+    throw core::InvalidInputError(os.str());
+  }
 }
 
 double Gait::endTime() const noexcept { return p_.mode == GaitMode::R0 ? p_.T : p_.nSteps * p_.stepTime; }
@@ -47,7 +83,9 @@ GaitSample Gait::sample(double t) const {
   }
   const bool r0 = p_.mode == GaitMode::R0;
   const double Ts = r0 ? p_.T : p_.stepTime;
-  const int k = r0 ? 0 : std::min(static_cast<int>(std::floor(t / Ts)), p_.nSteps - 1);
+  // Step k covers [kT_s, (k+1)T_s): the end point n·T_s is the first instant of step n (its stance,
+  // τ = 0), so the last support exchange is reported like every other one (spec §9.4).
+  const int k = r0 ? 0 : std::min(static_cast<int>(std::floor(t / Ts)), p_.nSteps);
   const double tau = t - k * Ts;
   const Side firstStance = p_.firstSwing == Side::right ? Side::left : Side::right;
   const Side stance = (k % 2 == 0) ? firstStance : (firstStance == Side::left ? Side::right : Side::left);
@@ -81,6 +119,15 @@ GaitSample Gait::sample(double t) const {
   sw.position = {(relative ? g.pelvis.position.x() : Ox) + xa.x, sideSign(swing) * d, p_.ankleHeight + p_.hf / 2 + za.x};
   sw.velocity = {(relative ? xh.v : 0.0) + xa.v, 0.0, za.v};
   sw.acceleration = {(relative ? xh.a : 0.0) + xa.a, 0.0, za.a};
+  // The parameter ranges keep every term finite; this guards the ranges, never silently.
+  for (const auto& [what, frame] : {std::pair<const char*, const FrameMotion*>{"pelvis", &g.pelvis},
+                                    {"left ankle", &g.ankle[0]}, {"right ankle", &g.ankle[1]}})
+    if (!finite(*frame)) {
+      std::ostringstream os;
+      os.precision(17);
+      os << "humanoid gait: non-finite " << what << " motion at t = " << t << " s (check the gait parameters)";
+      throw core::ModelError(os.str());
+    }
   return g;
 }
 

@@ -1,5 +1,6 @@
 #include "mechsim/humanoid/inverse_dynamics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -44,15 +45,18 @@ Eigen::VectorXd HumanoidInverseDynamics::bias(const Eigen::VectorXd& q, const Ei
 
 void evaluateContact(const HumanoidParameters& p, const Eigen::Vector3d& S, const Eigen::Matrix3d& Q12, ContactWrench& w) {
   const Eigen::Vector3d n = Q12.transpose() * w.moment, f = Q12.transpose() * w.force;
-  w.normalPositive = f.z() > 0.0;
-  if (w.normalPositive) {
-    const Eigen::Vector3d local(-n.y() / f.z(), n.x() / f.z(), 0.0);
+  w.normalPositive = f.z() > p.minNormalForce;
+  const Eigen::Vector3d local = w.normalPositive ? Eigen::Vector3d(-n.y() / f.z(), n.x() / f.z(), 0.0)
+                                                 : Eigen::Vector3d::Zero();
+  w.copDefined = w.normalPositive && local.allFinite();
+  if (w.copDefined) {
     w.cop = S + Q12 * local;
-    w.copInsideSole = local.x() >= -p.soleHeel && local.x() <= p.soleToe && std::abs(local.y()) <= p.soleHalfWidth;
+    w.soleMargin = std::min({local.x() + p.soleHeel, p.soleToe - local.x(), p.soleHalfWidth - std::abs(local.y())});
   } else {
-    w.cop.setConstant(std::numeric_limits<double>::quiet_NaN());
-    w.copInsideSole = false;
+    w.cop = S;
+    w.soleMargin = -std::numeric_limits<double>::infinity();
   }
+  w.copInsideSole = w.soleMargin >= 0.0;
   w.withinFriction = std::hypot(f.x(), f.y()) <= p.friction * std::max(f.z(), 0.0);
 }
 
@@ -117,7 +121,8 @@ void HumanoidInverseDynamics::compute(const Eigen::VectorXd& q, const Eigen::Vec
     r.baseResidual -= (J_.transpose() * li).head<6>();
     evaluateContact(model_.parameters(), S[i], data_.R[static_cast<std::size_t>(model_.leg(s).foot)], w);
     if (!w.normalPositive && r.warning.empty())
-      r.warning = std::string("humanoid inverse dynamics: ") + sideName(s) + " foot would lift (f_z <= 0)";
+      r.warning = std::string("humanoid inverse dynamics: ") + sideName(s) +
+                  " foot would lift (normal force <= contact.min_normal_force): ZMP undefined";
   }
 }
 

@@ -149,6 +149,7 @@ void HumanoidParameters::set(const std::string& key, const std::vector<double>& 
   }
   if (key == "geom.z10") { z10 = scalar(key, v); return; }
   if (key == "contact.friction") { friction = nonNegative(key, v); return; }
+  if (key == "contact.min_normal_force") { minNormalForce = nonNegative(key, v); return; }
   if (key == "thesis.force") { thesisForce = scalar(key, v); return; }
   if (key == "left.toe.lock_value") { leftToeLockValue = scalar(key, v); return; }
   if (key == "right.toe.lock_value") { rightToeLockValue = scalar(key, v); return; }
@@ -275,7 +276,8 @@ std::string HumanoidParameters::echo() const {
      << "\nid.tdot: " << (thesisTdot ? "thesis" : "correct") << "\nthesis.force: " << thesisForce
      << "\nthesis.force_offset: [" << thesisForceOffset.x() << ", " << thesisForceOffset.y() << ", "
      << thesisForceOffset.z() << "]\nphysical.ds_length: " << dsLength << "\nsole.heel: " << soleHeel
-     << "\nsole.toe: " << soleToe << "\nsole.half_width: " << soleHalfWidth << "\ncontact.friction: " << friction << "\n";
+     << "\nsole.toe: " << soleToe << "\nsole.half_width: " << soleHalfWidth << "\ncontact.friction: " << friction
+     << "\ncontact.min_normal_force: " << minNormalForce << "\n";
   return os.str();
 }
 

@@ -53,6 +53,10 @@ InverseDynamicsComponent::InverseDynamicsComponent()
   addOutput("weld.cop_inside_sole", &copInside_, "1", "1 if the ZMP lies inside the sole rectangle", in);
   addOutput("weld.within_friction", &withinFriction_, "1", "1 if |f_t| <= contact.friction f_n", in);
   addOutput("weld.holds", &holds_, "1", "1 if all three hold: the weld would hold in reality", in);
+  addOutput("zmp.defined", &zmpDefined_, "1",
+            "1 if a ZMP exists (some stance foot has a normal force > contact.min_normal_force); 0: zmp.* is the "
+            "mean stance sole point S (the pelvis point c on the ground without a stance foot), not a ZMP",
+            in);
 }
 
 void InverseDynamicsComponent::onEnterInitialization(double, double, double) {
@@ -101,7 +105,8 @@ void InverseDynamicsComponent::evaluateOutputs() {
   for (int j = 0; j < humanoid::kJoints; ++j) tau_[static_cast<std::size_t>(j)] = result_.tau[j];
   for (int i = 0; i < 6; ++i) baseResidual_[static_cast<std::size_t>(i)] = result_.baseResidual[i];
   bool normal = true, inside = true, friction = true;
-  Eigen::Vector3d f = Eigen::Vector3d::Zero(), zmp = Eigen::Vector3d::Zero();
+  Eigen::Vector3d f = Eigen::Vector3d::Zero(), zmp = Eigen::Vector3d::Zero(), soles = Eigen::Vector3d::Zero();
+  int active = 0;
   for (int s = 0; s < 2; ++s) {
     const humanoid::ContactWrench& w = ground.foot[s];
     for (int i = 0; i < 3; ++i) {
@@ -112,14 +117,18 @@ void InverseDynamicsComponent::evaluateOutputs() {
     normal = normal && w.normalPositive;
     inside = inside && w.copInsideSole;
     friction = friction && w.withinFriction;
+    ++active;
+    soles += w.cop;  // = S where the CoP is undefined
     // Centre of pressure of all stance feet: the force-weighted CoPs (the single CoP in single support).
-    if (w.normalPositive) {
+    if (w.copDefined) {
       zmp += w.force.z() * w.cop;
       f += w.force;
     }
   }
-  if (f.z() > 0) zmp /= f.z();
-  else zmp.setConstant(std::nan(""));
+  zmpDefined_ = f.z() > 0;
+  if (zmpDefined_) zmp /= f.z();
+  else if (active > 0) zmp = soles / active;
+  else zmp << q_.segment<2>(4), 0.0;
   for (int i = 0; i < 3; ++i) zmp_[static_cast<std::size_t>(i)] = zmp[i];
   normalPositive_ = normal;
   copInside_ = inside;

@@ -43,20 +43,26 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
   }
   addPort("joints", Causality::output, q);
   addPort("joint_rates", Causality::output, v);
+  // The weld force is algebraic: it answers the torques applied at the same instant (direct
+  // feedthrough), so that at t0 and at a support exchange it is that of the torques about to act,
+  // not of those held over the step before.
+  std::vector<ValueRef> contact = init;
+  contact.insert(contact.end(), tau.begin(), tau.end());
   static const char* wrenchNames[] = {"nx", "ny", "nz", "fx", "fy", "fz"};
   std::vector<ValueRef> w;
   for (int i = 0; i < 6; ++i)
     w.push_back(addOutput(std::string("ground.") + wrenchNames[i], &wrench_[static_cast<std::size_t>(i)],
-                          i < 3 ? "N.m" : "N", "weld wrench on the stance foot (moment about S; force; world)", init));
+                          i < 3 ? "N.m" : "N", "weld wrench on the stance foot under the current torques (moment about S; force; world)",
+                          contact));
   addPort("ground", Causality::output, w);
   addPort("zmp", Causality::output,
-          {addOutput("zmp.x", &zmp_[0], "m", "ZMP = centre of pressure of the stance foot (world)", init),
-           addOutput("zmp.y", &zmp_[1], "m", "ZMP = centre of pressure of the stance foot (world)", init),
-           addOutput("zmp.z", &zmp_[2], "m", "ZMP = centre of pressure of the stance foot (world)", init)});
-  addOutput("weld.normal_positive", &normalPositive_, "1", "1 if the stance normal force is > 0", init);
-  addOutput("weld.cop_inside_sole", &copInside_, "1", "1 if the ZMP lies inside the sole rectangle", init);
-  addOutput("weld.within_friction", &withinFriction_, "1", "1 if |f_t| <= contact.friction f_n", init);
-  addOutput("weld.holds", &holds_, "1", "1 if all three hold: the weld would hold in reality", init);
+          {addOutput("zmp.x", &zmp_[0], "m", "ZMP = centre of pressure of the stance foot (world); see zmp.defined", contact),
+           addOutput("zmp.y", &zmp_[1], "m", "ZMP = centre of pressure of the stance foot (world); see zmp.defined", contact),
+           addOutput("zmp.z", &zmp_[2], "m", "ZMP = centre of pressure of the stance foot (world); see zmp.defined", contact)});
+  addOutput("weld.normal_positive", &normalPositive_, "1", "1 if the stance normal force is > contact.min_normal_force", contact);
+  addOutput("weld.cop_inside_sole", &copInside_, "1", "1 if the ZMP lies inside the sole rectangle", contact);
+  addOutput("weld.within_friction", &withinFriction_, "1", "1 if |f_t| <= contact.friction f_n", contact);
+  addOutput("weld.holds", &holds_, "1", "1 if all three hold: the weld would hold in reality", contact);
   addPort("stance", Causality::output,
           {addOutput("left.stance", &stance_[0], "1", "1 while the left foot is welded", init),
            addOutput("right.stance", &stance_[1], "1", "1 while the right foot is welded", init)});
@@ -64,6 +70,14 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
   addOutput("quat_norm_error", &normError_, "1", "|quat| - 1 (kept by the kinematics)", init);
   addOutput("energy", &energy_, "J", "kinetic + potential energy", init);
   addOutput("impact_velocity", &impact_, "m/s", "|J nu-| at the last support exchange", init);
+  addOutput("zmp.defined", &zmpDefined_, "1",
+            "1 if a ZMP exists (stance normal force > contact.min_normal_force); 0: zmp.* is the stance sole point S "
+            "(the pelvis point c on the ground in flight), not a ZMP",
+            contact);
+  addOutput("init.velocity_projection", &initVelocityProjection_, "m/s",
+            "|J nu0|: the weld and lock velocity violation of init.* removed at t0 (kinetic-metric projection)", init);
+  addOutput("init.position_projection", &initPositionProjection_, "rad",
+            "max |dq| of init.* to satisfy the toe locks (the weld is taken where the stance foot starts)", init);
 }
 
 void PlantComponent::onEnterInitialization(double, double startTime, double) {
@@ -78,6 +92,7 @@ void PlantComponent::onEnterInitialization(double, double startTime, double) {
   o.stepTime = stepTime_;
   o.firstStance = firstStance_ == 0 ? humanoid::Side::left : humanoid::Side::right;
   fd_ = std::make_unique<humanoid::HumanoidForwardDynamics>(*model_, o);
+  data_ = std::make_unique<core::TreeData>(model_->tree());
   t0_ = startTime;
 }
 
@@ -94,16 +109,18 @@ void PlantComponent::onExitInitialization() {
   v << c.omega, c.velocity, Eigen::Map<const Eigen::VectorXd>(init_.v.data(), humanoid::kJoints);
   q.tail<humanoid::kJoints>() = Eigen::Map<const Eigen::VectorXd>(init_.q.data(), humanoid::kJoints);
   fd_->initialize(t0_, q, v, torques());
-  updateOutputs();
+  initVelocityProjection_ = fd_->initialProjection().impactVelocity;
+  initPositionProjection_ = fd_->initialPositionCorrection();
+  updateStateOutputs();
 }
 
 void PlantComponent::step(double t, double h) {
   fd_->setInput(torques());
   fd_->advanceTo(t + h);
-  updateOutputs();
+  updateStateOutputs();
 }
 
-void PlantComponent::updateOutputs() {
+void PlantComponent::updateStateOutputs() {
   const Eigen::VectorXd q = fd_->q(), v = fd_->v();
   humanoid::FrameMotion c;
   c.Q = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
@@ -120,37 +137,44 @@ void PlantComponent::updateOutputs() {
   const std::optional<humanoid::Side> st = fd_->stance();
   stance_[0] = st == humanoid::Side::left;
   stance_[1] = st == humanoid::Side::right;
-  humanoid::ContactWrench w;
-  if (st) {
-    const core::Vector6d g = fd_->system().groundWrench(q, fd_->lambda().head<6>());
-    w.active = true;
-    w.moment = g.head<3>();
-    w.force = g.tail<3>();
-    core::TreeData d(model_->tree());
-    core::forwardKinematics(model_->tree(), d, q);
-    const humanoid::LegPoints pts = humanoid::legPoints(*model_, d, *st);
-    humanoid::evaluateContact(model_->parameters(), pts.sole, d.R[static_cast<std::size_t>(model_->leg(*st).foot)], w);
-  }
-  for (int i = 0; i < 3; ++i) {
-    wrench_[static_cast<std::size_t>(i)] = w.moment[i];
-    wrench_[static_cast<std::size_t>(3 + i)] = w.force[i];
-    zmp_[static_cast<std::size_t>(i)] = w.cop[i];
-  }
-  normalPositive_ = w.normalPositive;
-  copInside_ = w.copInsideSole;
-  withinFriction_ = w.withinFriction;
-  holds_ = w.holds();
   residual_ = fd_->constraintResidual();
   normError_ = q.head<4>().norm() - 1.0;
   energy_ = fd_->energy();
   impact_ = fd_->impacts().empty() ? 0.0 : fd_->impacts().back().impactVelocity;
 }
 
+void PlantComponent::evaluateOutputs() {
+  const Eigen::VectorXd q = fd_->q();
+  const std::optional<humanoid::Side> st = fd_->stance();
+  humanoid::ContactWrench w;
+  if (st) {
+    const core::Vector6d g = fd_->system().groundWrench(q, fd_->lambdaUnder(torques()).head<6>());
+    w.active = true;
+    w.moment = g.head<3>();
+    w.force = g.tail<3>();
+    core::forwardKinematics(model_->tree(), *data_, q);
+    const humanoid::LegPoints pts = humanoid::legPoints(*model_, *data_, *st);
+    humanoid::evaluateContact(model_->parameters(), pts.sole, data_->R[static_cast<std::size_t>(model_->leg(*st).foot)], w);
+  } else {
+    w.cop << q.segment<2>(4), 0.0;  // flight: no ZMP
+  }
+  for (int i = 0; i < 3; ++i) {
+    wrench_[static_cast<std::size_t>(i)] = w.moment[i];
+    wrench_[static_cast<std::size_t>(3 + i)] = w.force[i];
+    zmp_[static_cast<std::size_t>(i)] = w.cop[i];
+  }
+  zmpDefined_ = w.copDefined;
+  normalPositive_ = w.normalPositive;
+  copInside_ = w.copInsideSole;
+  withinFriction_ = w.withinFriction;
+  holds_ = w.holds();
+}
+
 std::vector<double> PlantComponent::saveInternalState() const { return fd_->saveState(); }
 
 void PlantComponent::restoreInternalState(const std::vector<double>& values) {
   fd_->restoreState(values);
-  updateOutputs();
+  updateStateOutputs();
 }
 
 }  // namespace mechsim::humanoid_plugin

@@ -1,6 +1,7 @@
 // The humanoid scenario files run end to end by the mechsim program with the real plugin.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "scenario_csv.hpp"
@@ -79,27 +80,35 @@ TEST(HumanoidWalkScenario, TracksTheBalancedGaitWithTheZmpInsideTheSole) {
   const auto lx = r.values("gait.left.foot.x [m]"), ly = r.values("gait.left.foot.y [m]");
   const auto rx = r.values("gait.right.foot.x [m]"), ry = r.values("gait.right.foot.y [m]");
   const auto inside = r.values("plant.weld.cop_inside_sole [1]");
+  const auto defined = r.values("plant.zmp.defined [1]"), idDefined = r.values("id.zmp.defined [1]");
   const auto residual = r.values("plant.constraint_residual [1]");
+  // The model's documented default sole (parameters.hpp): 0.05 m heel, 0.256 m toe, 0.045 m half
+  // width about S. The scenario sets no sole key.
+  const double heel = 0.05, toe = 0.256, halfWidth = 0.045;
+  double worstMargin = INFINITY, worstAt = 0.0, worstGap = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     const bool left = leftStance[i] > 0.5;
     const double sx = left ? lx[i] : rx[i], sy = left ? ly[i] : ry[i];  // S under the ankle centre
-    // The sole of the scenario: 0.06 m heel, 0.256 m toe, 0.045 m half width about S.
-    auto inSole = [&](double x, double y) { return x - sx >= -0.06 && x - sx <= 0.256 && std::abs(y - sy) <= 0.045; };
-    // At t = 1 s the plant welds the left foot for a third step the two-step gait does not have
-    // (its accelerations are still those of the right stance), so the last row is left out.
-    const bool end = std::abs(t[i] - 1.0) < 1e-9;
-    if (!end) {
-      EXPECT_TRUE(inSole(idx[i], idy[i])) << "inverse-dynamics ZMP at t = " << t[i];
+    const double margin = std::min({zx[i] - sx + heel, toe - (zx[i] - sx), halfWidth - std::abs(zy[i] - sy)});
+    if (margin < worstMargin) {
+      worstMargin = margin;
+      worstAt = t[i];
     }
-    // The plant's weld force at t0 and right after a support exchange reflects the torques held over
-    // the previous step (computed for the other support): only the rows in between are physical.
-    const bool exchange = i == 0 || std::abs(t[i] - 0.5) < 1e-9 || end;
-    if (!exchange) {
-      EXPECT_TRUE(inSole(zx[i], zy[i])) << "plant ZMP at t = " << t[i];
-      EXPECT_EQ(inside[i], 1.0) << t[i];
-    }
+    // Every row, t0 and the exchanges at 0.5 s and 1 s included: the plant's weld force answers the
+    // torques of the same instant, so its ZMP is defined and inside the default sole.
+    EXPECT_EQ(defined[i], 1.0) << t[i];
+    EXPECT_EQ(idDefined[i], 1.0) << t[i];
+    EXPECT_GT(margin, 0.0) << "plant ZMP outside the default sole at t = " << t[i];
+    EXPECT_EQ(inside[i], 1.0) << t[i];
+    // Inverse <-> forward: with the weld-consistent pelvis acceleration the plant's KKT weld force
+    // under the inverse-dynamics torques is the inverse-dynamics ground wrench, so the two ZMPs agree
+    // to the round-off of two 36 x 36 solves (1e-9 m).
+    worstGap = std::max({worstGap, std::abs(zx[i] - idx[i]), std::abs(zy[i] - idy[i])});
     EXPECT_LT(residual[i], 1e-8) << t[i];  // spec §11.6 item 4
   }
+  EXPECT_LT(worstGap, 1e-9);
+  std::printf("walk: smallest ZMP margin to the default sole's edge %.3e m at t = %.3f s; |plant - id| ZMP <= %.1e m\n",
+              worstMargin, worstAt, worstGap);
   std::printf("walk: worst joint tracking error %.3e rad\n", worst);
 }
 

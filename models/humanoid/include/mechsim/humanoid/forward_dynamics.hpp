@@ -41,8 +41,10 @@ class HumanoidForwardDynamics {
   HumanoidForwardDynamics(const HumanoidModel& model, ForwardDynamicsOptions options = {});
   ~HumanoidForwardDynamics();
 
-  // Starts at t0 from (q, ν) with the stance foot of the schedule welded at its current pose, which
-  // must satisfy the toe locks; ν must satisfy the weld (J_c ν = 0) to the caller's accuracy.
+  // Starts at t0 from (q, ν) projected onto the constraints: the quaternion normalised, each locked
+  // toe set to its lock value, the stance foot of the schedule welded at its (resulting) pose, and ν
+  // projected in the kinetic metric onto J_c ν = 0 as at a support exchange. initialProjection()
+  // says how far the given state was from consistent.
   void initialize(double t0, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& u);
   // Holds u from now on (re-initialises from consistent values: u may jump).
   void setInput(const Eigen::VectorXd& u);
@@ -59,6 +61,13 @@ class HumanoidForwardDynamics {
   std::optional<Side> stance() const { return system_.stance(); }
   const HumanoidSystem& system() const noexcept { return system_; }
   const std::vector<ImpactReport>& impacts() const noexcept { return impacts_; }
+  // The projection of the initial state: impactVelocity = |J_c ν0| removed, kineticEnergyLoss its
+  // energy; positionCorrection = max |Δq| of the toe locks and the quaternion norm.
+  const ImpactReport& initialProjection() const noexcept { return initialProjection_; }
+  double initialPositionCorrection() const noexcept { return initialPositionCorrection_; }
+  // The constraint forces λ (nc) at the current state under the inputs u: what the weld carries the
+  // instant u is applied (λ is algebraic, so it follows u without delay). Leaves the integrator as is.
+  Eigen::VectorXd lambdaUnder(const Eigen::VectorXd& u) const;
   // Max-norm of Φ and J_c ν, and total energy, at the current state.
   double constraintResidual() const;
   double energy() const;
@@ -72,6 +81,8 @@ class HumanoidForwardDynamics {
   std::optional<Side> scheduledStance(double t) const;
   void reinitialize(double t, Eigen::VectorXd q, Eigen::VectorXd v);
   void switchSupport();
+  // ν projected in the kinetic metric onto J_c(q) ν = 0 for the current support; fills the report.
+  Eigen::VectorXd projectVelocity(const Eigen::VectorXd& q, const Eigen::VectorXd& v, ImpactReport& report) const;
   const Eigen::VectorXd& input(double t);
 
   const HumanoidModel& model_;
@@ -82,6 +93,8 @@ class HumanoidForwardDynamics {
   Eigen::VectorXd u_, uScratch_;
   InputFunction inputFunction_;
   std::vector<ImpactReport> impacts_;
+  ImpactReport initialProjection_;
+  double initialPositionCorrection_ = 0.0;
   mutable core::TreeData data_;
 };
 

@@ -42,7 +42,8 @@ class Gait {
   const GaitParameters& parameters() const noexcept { return p_; }
   double omega() const noexcept { return w_; }
   double endTime() const noexcept;
-  // Throws InvalidInputError outside the defined span (R0: "R0 is defined on [0, 0.25] s").
+  // Throws InvalidInputError outside the defined span (R0: "R0 is defined on [0, 0.25] s"). R1 at
+  // its end point n·T_s returns the first instant of step n (the new stance, as at every k·T_s).
   GaitSample sample(double t) const;
 
  private:

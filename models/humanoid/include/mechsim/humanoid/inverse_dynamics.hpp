@@ -16,9 +16,15 @@ enum class IdMethod { noc, rnea };
 struct ContactWrench {
   bool active = false;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero(), force = Eigen::Vector3d::Zero();
-  Eigen::Vector3d cop = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  // The centre of pressure (= ZMP of a flat foot) exists only with a normal force: copDefined is
+  // false when f_n <= contact.min_normal_force, and cop is then the sole point S (finite, so that
+  // it records and plots, but flagged; never NaN).
+  Eigen::Vector3d cop = Eigen::Vector3d::Zero();
+  bool copDefined = false;
   bool normalPositive = true, copInsideSole = true, withinFriction = true;
   bool holds() const { return normalPositive && copInsideSole && withinFriction; }
+  // Distance of the CoP from the nearest sole edge, negative outside (−∞ if undefined) [m].
+  double soleMargin = 0.0;
 };
 
 // Fills w.cop and the weld flags from w.moment (about S) and w.force: CoP = S + Q12(−n_y/f_z, n_x/f_z, 0)

@@ -50,6 +50,10 @@ struct HumanoidParameters {
   // foot and toe box width of §6.3).
   double soleHeel = 0.05, soleToe = 0.256, soleHalfWidth = 0.045;
   double friction = 0.8;  // contact.friction [A]: rubber sole on a hard floor
+  // contact.min_normal_force [A]: a normal force at or below this is no support (1 µN: far below any
+  // load of a walking robot, far above the round-off of the weld force, ~1e-12 N). Without support
+  // the ZMP is undefined (ContactWrench::copDefined).
+  double minNormalForce = 1e-6;
 
   // The thesis set differs from the default only in id.mode (§6.5).
   static HumanoidParameters defaults();

@@ -2,10 +2,13 @@
 // humanoid.plant: forward dynamics (spec §11) as a component. Input: the 22 joint torques `<joint>.tau`
 // (held over each step). The initial state (q, ν at t0) comes from the `init.*` inputs, read once at
 // exitInitialization (connect them to the gait and the IK; the outputs declare a dependence on them
-// so that the master sets them first). Each doStep re-initialises IDA from consistent values under
-// the new torques and integrates to t + h, switching the support at the step boundaries.
-// Outputs (state only): pelvis frame and ZYZ, joints and rates, stance ground wrench about S, ZMP,
-// weld flags, stance flags, constraint residual, |quat| − 1, energy, last impact velocity.
+// so that the master sets them first) and projected onto the constraints (init.*_projection say by
+// how much). Each doStep re-initialises IDA from consistent values under the new torques and
+// integrates to t + h, switching the support at the step boundaries.
+// Outputs of the state: pelvis frame and ZYZ, joints and rates, stance flags, constraint residual,
+// |quat| − 1, energy, last impact velocity. Outputs of the state and the torques (feedthrough: the
+// weld force is algebraic): the stance ground wrench about S, the ZMP (zmp.defined = 0 without a
+// normal force) and the weld flags.
 #include <memory>
 
 #include "mechsim/humanoid/forward_dynamics.hpp"
@@ -27,7 +30,8 @@ class PlantComponent final : public HumanoidComponent {
   void step(double currentTime, double stepSize) override;
   std::vector<double> saveInternalState() const override;
   void restoreInternalState(const std::vector<double>& values) override;
-  void updateOutputs();
+  void evaluateOutputs() override;  // the weld wrench, ZMP and flags under the current torques
+  void updateStateOutputs();         // after each change of the state
   Eigen::VectorXd torques() const;
 
   double rtol_ = 1e-8, atol_ = 1e-10, contactMode_ = 0, stepTime_ = 0.5, firstStance_ = 0;
@@ -41,10 +45,12 @@ class PlantComponent final : public HumanoidComponent {
   std::array<double, 3> zmp_{};
   double normalPositive_ = 1, copInside_ = 1, withinFriction_ = 1, holds_ = 1;
   double stance_[2] = {0, 0};
-  double residual_ = 0, normError_ = 0, energy_ = 0, impact_ = 0;
+  double residual_ = 0, normError_ = 0, energy_ = 0, impact_ = 0, zmpDefined_ = 1;
+  double initVelocityProjection_ = 0, initPositionProjection_ = 0;
 
   std::unique_ptr<humanoid::HumanoidModel> model_;
   std::unique_ptr<humanoid::HumanoidForwardDynamics> fd_;
+  std::unique_ptr<core::TreeData> data_;
   double t0_ = 0.0;
 };
 
