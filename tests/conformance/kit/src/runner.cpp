@@ -1,9 +1,9 @@
 #include "mechsim/conformance/runner.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <map>
-#include <regex>
 
 #include "mechsim/conformance/component_checks.hpp"
 #include "mechsim/conformance/mechanism_checks.hpp"
@@ -71,6 +71,23 @@ Finding runMechanismCheck(const std::string& name, const MechanismFactory& make)
   return checkConstraintDrift(make);
 }
 
+// X.Y.Z with an optional -pre-release or +build suffix (SemVer 2.0 core syntax). Hand-written:
+// GCC 12's <regex> trips -Wmaybe-uninitialized under the sanitizer build.
+bool isSemanticVersion(const std::string& v) {
+  std::size_t i = 0;
+  for (int part = 0; part < 3; ++part) {
+    const std::size_t begin = i;
+    while (i < v.size() && std::isdigit(static_cast<unsigned char>(v[i]))) ++i;
+    if (i == begin) return false;
+    if (part < 2 && (i == v.size() || v[i++] != '.')) return false;
+  }
+  if (i == v.size()) return true;
+  if ((v[i] != '-' && v[i] != '+') || i + 1 == v.size()) return false;
+  for (++i; i < v.size(); ++i)
+    if (!std::isalnum(static_cast<unsigned char>(v[i])) && v[i] != '.' && v[i] != '-') return false;
+  return true;
+}
+
 // plugin.descriptor: the host's loader accepts the file (entry point, ABI major, kind table), and the
 // descriptor names a semantic version and offers at least one kind or a mechanism.
 Finding checkDescriptor(const std::string& file) {
@@ -81,7 +98,7 @@ Finding checkDescriptor(const std::string& file) {
     return failed(e.what());
   }
   const PluginDescriptor& d = plugin->descriptor();
-  if (!std::regex_match(d.version, std::regex(R"(\d+\.\d+\.\d+([-+][0-9A-Za-z.-]+)?)")))
+  if (!isSemanticVersion(d.version))
     return failed("plugin '" + plugin->name() + "': version '" + d.version + "' is not a semantic version (X.Y.Z)");
   if (d.kindCount == 0 && d.createMechanism == nullptr)
     return failed("plugin '" + plugin->name() + "' offers no component kind and no mechanism");
