@@ -173,6 +173,9 @@ std::vector<double> HumanoidForwardDynamics::saveState() const {
   const WeldTarget& w = system_.weldTarget();
   s.insert(s.end(), w.Q.data(), w.Q.data() + 9);
   s.insert(s.end(), w.S.data(), w.S.data() + 3);
+  s.push_back(static_cast<double>(impacts_.size()));  // the impact history is part of the state
+  for (const ImpactReport& r : impacts_)
+    s.insert(s.end(), {r.time, static_cast<double>(r.stance), r.impactVelocity, r.kineticEnergyLoss});
   s.insert(s.end(), ida_->y().data(), ida_->y().data() + ida_->y().size());
   s.insert(s.end(), ida_->yp().data(), ida_->yp().data() + ida_->yp().size());
   return s;
@@ -180,14 +183,20 @@ std::vector<double> HumanoidForwardDynamics::saveState() const {
 
 void HumanoidForwardDynamics::restoreState(const std::vector<double>& s) {
   const auto n = static_cast<std::size_t>(dae_.size());
-  if (!ida_ || s.size() != 14 + 2 * n)
+  const std::size_t impacts = s.size() > 14 ? static_cast<std::size_t>(s[14]) : 0, head = 15 + 4 * impacts;
+  if (!ida_ || s.size() < 15 || s.size() != head + 2 * n)
     throw core::InvalidInputError("humanoid forward dynamics: saved state of the wrong size (or not initialised)");
   WeldTarget w;
   std::copy(s.begin() + 2, s.begin() + 11, w.Q.data());
   std::copy(s.begin() + 11, s.begin() + 14, w.S.data());
   system_.setSupport(s[1] < 0 ? std::nullopt : std::optional<Side>(static_cast<Side>(static_cast<int>(s[1]))), w);
-  const Eigen::Map<const Eigen::VectorXd> y(s.data() + 14, static_cast<Eigen::Index>(n)),
-      yp(s.data() + 14 + n, static_cast<Eigen::Index>(n));
+  impacts_.resize(impacts);
+  for (std::size_t i = 0; i < impacts; ++i) {
+    const double* r = s.data() + 15 + 4 * i;
+    impacts_[i] = {r[0], static_cast<Side>(static_cast<int>(r[1])), r[2], r[3]};
+  }
+  const Eigen::Map<const Eigen::VectorXd> y(s.data() + head, static_cast<Eigen::Index>(n)),
+      yp(s.data() + head + n, static_cast<Eigen::Index>(n));
   ida_->reinitialize(s[0], y, yp);
 }
 

@@ -85,6 +85,47 @@ TEST(HumanoidForwardDynamics, FreeFlightConservesMomentumAndEnergy) {
               (h1.head<3>() - h0.head<3>()).norm() / h0.head<3>().norm(), std::abs(fd.energy() - E0) / E0, maxNormError);
 }
 
+TEST(HumanoidForwardDynamics, FreeFlightWithGravityFallsAsOneBody) {
+  // V31 (spec §11.6 item 2): no contact, zero torques, g = 9.81: E constant, P_z(t) = P_z(0) − M g t,
+  // P_x, P_y and L about the CoM constant (gravity acts at the CoM).
+  const HumanoidModel m;
+  double M = 0.0;
+  for (const auto& b : m.parameters().bodies) M += b.mass;
+  ForwardDynamicsOptions o;
+  o.contact = ContactMode::none;
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  HumanoidForwardDynamics fd(m, o);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd q = m.tree().neutralConfiguration(), v(kNv);
+  for (int i = 0; i < kNv; ++i) v[i] = u(rng);
+  v[12] = v[19] = 0.0;  // the toes are locked
+  q.segment<3>(4) << 0.0, 0.0, 0.8;
+  q[7 + 2] = q[7 + 9] = 0.5;  // knees bent
+  fd.initialize(0.0, q, v, Eigen::VectorXd::Zero(kJoints));
+  const core::Vector6d h0 = momentum(m, q, v);
+  const double E0 = fd.energy(), g = m.parameters().gravity;
+  double worstP = 0.0, worstL = 0.0, worstE = 0.0;
+  for (int k = 1; k <= 10; ++k) {
+    const double t = 0.1 * k;
+    fd.advanceTo(t);
+    const core::Vector6d h = momentum(m, fd.q(), fd.v());
+    Eigen::Vector3d P0 = h0.tail<3>();
+    P0.z() -= M * g * t;
+    worstP = std::max(worstP, (h.tail<3>() - P0).norm());
+    worstL = std::max(worstL, (h.head<3>() - h0.head<3>()).norm());
+    worstE = std::max(worstE, std::abs(fd.energy() - E0));
+  }
+  // 1e-6 relative (spec §11.6 item 1, the same integrator settings): P against the momentum the fall
+  // builds over 1 s (M g · 1 s = 589 N·s), L and E against their initial values.
+  EXPECT_LT(worstP, 1e-6 * M * g);
+  EXPECT_LT(worstL, 1e-6 * h0.head<3>().norm());
+  EXPECT_LT(worstE, 1e-6 * std::abs(E0));
+  std::printf("free fall 1 s: max |P - (P0 - M g t e_z)| = %.2e N.s, |dL|/|L| = %.2e, |dE|/|E| = %.2e\n", worstP,
+              worstL / h0.head<3>().norm(), worstE / std::abs(E0));
+}
+
 TEST(HumanoidForwardDynamics, InverseDynamicsTorquesReproduceTheGaitAccelerations) {
   // Inverse ↔ forward at gait states: the welded KKT accelerations under the physical-mode torques
   // are the IK ν̇, and the weld force is the physical-mode ground wrench.

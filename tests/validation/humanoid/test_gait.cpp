@@ -42,6 +42,16 @@ TEST(HumanoidGait, ReferenceNumbersR0AndR1) {
   EXPECT_NEAR(g1.sample(0.25).ankle[1].velocity.x(), 1.884956, 5e-7);
   EXPECT_TRUE(b0.stance[0]);
   EXPECT_TRUE(g1.sample(0.5).stance[1]);  // at t = k T_s the stance is that of step k
+  // Also at the end point n T_s = 1 s: step 2 (left stance) at τ = 0, the pose continuous with the
+  // end of step 1 (the feet and the pelvis where step 1 leaves them; 1e-12 m as above).
+  const GaitSample end = g1.sample(1.0), before = g1.sample(1.0 - 1e-12);
+  EXPECT_EQ(end.step, 2);
+  EXPECT_TRUE(end.stance[0]);
+  EXPECT_FALSE(end.stance[1]);
+  EXPECT_LT((end.pelvis.position - before.pelvis.position).norm(), 1e-12);
+  EXPECT_LT((end.pelvis.velocity - before.pelvis.velocity).norm(), 1e-10);  // |ẍ| 2 m/s² · 1e-12 s, plus round-off
+  for (int side = 0; side < 2; ++side)
+    EXPECT_LT((end.ankle[side].position - before.ankle[side].position).norm(), 1e-12) << side;
 }
 
 TEST(HumanoidGait, AnalyticDerivativesMatchCentralDifferences) {

@@ -73,7 +73,8 @@ class HumanoidForwardDynamics {
   double energy() const;
   core::DaeStatistics statistics() const;
 
-  // Full state for save/restore: time, y, y', the weld target and the stance (bit-identical resume).
+  // Full state for save/restore: time, the stance and weld target, the impact history, y and y'
+  // (bit-identical resume).
   std::vector<double> saveState() const;
   void restoreState(const std::vector<double>& state);
 
