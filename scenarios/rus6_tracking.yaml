@@ -4,7 +4,9 @@
 # platform acceleration; rus6.inverse_dynamics turns the measured pose and rates with that
 # acceleration into the six actuator torques (computed torque), held over each 1 ms step by
 # rus6.plant, the forward-dynamics DAE integrated by IDA. The plant's pose and rates are fed back.
-# tests/validation/rus6 runs it and checks the tracking errors (< 1e-4 m, < 1e-3 rad).
+# tracking.pose_error compares the trajectory with the plant's pose (position error, rotation vector
+# of R_d R_m^T); tests/validation/rus6 runs it and checks its outputs (< 1e-4 m, < 1e-3 rad).
+# `mechsim plot rus6_tracking.csv` draws the torques (id_N.m) and the errors (error_m, error_rad).
 experiment:
   start: 0
   stop: 10
@@ -36,6 +38,8 @@ components:
     parameter_set: default
     parameters:
       start.z: 0.3
+  - name: error
+    kind: tracking.pose_error
 
 connections:
   - traj.position -> ctrl.x_d
@@ -47,11 +51,17 @@ connections:
   - plant.velocity -> id.velocity
   - ctrl.a_cmd -> id.acceleration
   - id.tau -> plant.tau
+  - traj.position -> error.desired
+  - plant.pose -> error.measured
 
 record:
   - traj.position
   - plant.pose
   - id.tau
+  - error.position_error
+  - error.position_error.norm
+  - error.orientation_error
+  - error.orientation_error.angle
   - plant.constraint_residual
   - plant.energy
   - plant.residual.norm

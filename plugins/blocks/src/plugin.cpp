@@ -1,5 +1,6 @@
-// The blocks plugin: trajectory and controller components that wire mechanisms into scenarios.
+// The blocks plugin: trajectory, controller and tracking-error components that wire mechanisms into scenarios.
 #include "mechsim/blocks/pd_controller.hpp"
+#include "mechsim/blocks/pose_error.hpp"
 #include "mechsim/blocks/quintic_trajectory.hpp"
 #include "mechsim/plugin.hpp"
 #include "mechsim/sdk/export.hpp"
@@ -22,6 +23,10 @@ Component* createTrajectory() noexcept {
   return createOrNull([] { return new QuinticTrajectory(); });
 }
 
+Component* createPoseError() noexcept {
+  return createOrNull([] { return new PoseError(); });
+}
+
 template <int Width>
 Component* createPd() noexcept {
   return createOrNull([] { return new PdController(Width); });
@@ -36,8 +41,9 @@ const ComponentKind kKinds[] = {
     {"controller.pd12", kPdDescription, &createPd<12>}, {"controller.pd18", kPdDescription, &createPd<18>},
     {"controller.pd22", kPdDescription, &createPd<22>}, {"controller.pd28", kPdDescription, &createPd<28>},
     {"controller.pd36", kPdDescription, &createPd<36>},
+    {PoseError::kKind, PoseError::kDescription, &createPoseError},
 };
-static_assert(sizeof(kKinds) / sizeof(kKinds[0]) == 1 + kPdWidths.size(), "one PD kind per entry of kPdWidths");
+static_assert(sizeof(kKinds) / sizeof(kKinds[0]) == 2 + kPdWidths.size(), "one PD kind per entry of kPdWidths");
 
 }  // namespace
 

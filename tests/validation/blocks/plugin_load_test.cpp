@@ -26,7 +26,7 @@ TEST(BlocksPlugin, LoadsAndCreatesEveryKind) {
   EXPECT_STREQ(descriptor->name, "blocks");
   EXPECT_EQ(descriptor->createMechanism, nullptr);
 
-  std::set<std::string> expected = {"trajectory.quintic"};
+  std::set<std::string> expected = {"trajectory.quintic", "tracking.pose_error"};
   for (int width : blocks::kPdWidths) expected.insert(blocks::PdController::kindName(width));
   std::set<std::string> offered;
   for (std::uint32_t k = 0; k < descriptor->kindCount; ++k) {

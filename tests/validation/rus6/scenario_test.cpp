@@ -1,5 +1,6 @@
 // scenarios/rus6_tracking.yaml run by the `mechsim` program (issue 3): the computed-torque loop
-// tracks the thesis trajectory within 1e-4 m and 1e-3 rad over 10 s and keeps the constraints; the
+// tracks the thesis trajectory within 1e-4 m and 1e-3 rad over 10 s (the scenario's
+// tracking.pose_error outputs, checked against the recorded poses) and keeps the constraints; the
 // results are bit-identical on one and on two threads (§10 test 23).
 #include <gtest/gtest.h>
 
@@ -79,23 +80,38 @@ Csv runScenario(int threads, const std::string& stop = "") {
 TEST(Rus6Scenario, TrackingStaysWithinTheIssueBounds) {
   const Csv two = runScenario(2);
   ASSERT_EQ(two.rows.size(), 10001u);  // 0 … 10 s at 1 ms
+  // The scenario's tracking.pose_error outputs (the errors `mechsim plot` draws) ...
+  double position = 0, orientation = 0;
+  for (double e : two("error.position_error.norm")) position = std::max(position, e);
+  for (double e : two("error.orientation_error.angle")) orientation = std::max(orientation, e);
+  // ... are those of the recorded desired and plant poses, recomputed here. Tolerance 1e-12: both
+  // sides are the same few products of rotation matrices of values printed to 17 digits.
   const char* axes[6] = {"x", "y", "z", "alpha", "beta", "gamma"};
   const char* plantAxes[6] = {"x", "y", "z", "psi", "theta", "phi"};
-  std::vector<std::vector<double>> desired, actual;
+  std::vector<std::vector<double>> desired, actual, positionError, rotationError;
   for (int c = 0; c < 6; ++c) {
     desired.push_back(two(std::string("traj.position.") + axes[c]));
     actual.push_back(two(std::string("plant.platform.") + plantAxes[c]));
   }
-  double position = 0, orientation = 0;
+  for (const char* c : {"x", "y", "z"}) {
+    positionError.push_back(two(std::string("error.position_error.") + c));
+    rotationError.push_back(two(std::string("error.orientation_error.") + c));
+  }
+  double gapPosition = 0, gapRotation = 0;
   for (std::size_t k = 0; k < two.rows.size(); ++k) {
     const Eigen::Vector3d rd(desired[0][k], desired[1][k], desired[2][k]), r(actual[0][k], actual[1][k], actual[2][k]);
     const Eigen::Matrix3d Qd = mechsim::core::zyzToMatrix({desired[3][k], desired[4][k], desired[5][k]});
     const Eigen::Matrix3d Q = mechsim::core::zyzToMatrix({actual[3][k], actual[4][k], actual[5][k]});
-    position = std::max(position, (rd - r).norm());
-    orientation = std::max(orientation, Eigen::AngleAxisd(Qd * Q.transpose()).angle());
+    const Eigen::AngleAxisd rotation(Qd * Q.transpose());
+    const Eigen::Vector3d e(positionError[0][k], positionError[1][k], positionError[2][k]);
+    const Eigen::Vector3d phi(rotationError[0][k], rotationError[1][k], rotationError[2][k]);
+    gapPosition = std::max(gapPosition, (e - (rd - r)).norm());
+    gapRotation = std::max(gapRotation, (phi - rotation.angle() * rotation.axis()).norm());
   }
+  EXPECT_LT(gapPosition, 1e-12);
+  EXPECT_LT(gapRotation, 1e-12);
   // The issue's bounds for the README demo, and those of spec §10 test 22 (closed loop; measured
-  // 1.8e-6 m and 5e-6 rad with this Z-Y-Z PD, where the spec's PD uses the rotation vector).
+  // 1.8e-6 m and 5.3e-6 rad with this Z-Y-Z PD, where the spec's PD uses the rotation vector).
   EXPECT_LT(position, 1e-4);
   EXPECT_LT(orientation, 1e-3);
   EXPECT_LT(position, 1e-5);
