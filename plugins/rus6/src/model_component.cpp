@@ -37,12 +37,11 @@ ModelComponent::ModelComponent(std::string kind, std::string description, const 
     if (!everyLeg && !listed(excluded, name)) names_.push_back(name);
   }
   values_.resize(names_.size());
-  starts_.resize(names_.size());
   addParameter("parameter_set", &parameterSet_, "1", "named parameter set: 0 = default, 1 = thesis (rus6.md §4.6)");
   for (std::size_t k = 0; k < names_.size(); ++k) {
-    values_[k] = starts_[k] = rus6::getParameter(defaults, names_[k]);
-    addParameter(names_[k], &values_[k], unitOf(names_[k].substr(names_[k].find('.') + 1)),
-                 "rus6 parameter (rus6.md §4); overrides the chosen set when changed");
+    values_[k] = rus6::getParameter(defaults, names_[k]);
+    refs_.push_back(addParameter(names_[k], &values_[k], unitOf(names_[k].substr(names_[k].find('.') + 1)),
+                                 "rus6 parameter (rus6.md §4); overrides the chosen set when set"));
   }
   addParameter("assembly_mode", &assemblyMode_, "1", "0 = A (cranks outward), 1 = B (inward), 2 = custom (leg{i}.sigma)");
   for (int i = 0; i < rus6::kLegs; ++i) {
@@ -72,7 +71,7 @@ void ModelComponent::onEnterInitialization(double tolerance, double, double) {
                                   std::to_string(index));
   rus6::Parameters p = rus6::parameterSet(sets[static_cast<std::size_t>(index)]);
   for (std::size_t k = 0; k < names_.size(); ++k)
-    if (values_[k] != starts_[k]) rus6::setParameter(p, names_[k], values_[k]);
+    if (isExplicitlySet(refs_[k])) rus6::setParameter(p, names_[k], values_[k]);
   if (assemblyMode_ == 0 || assemblyMode_ == 1) {
     branch_ = rus6::assemblyBranch(assemblyMode_ == 0 ? rus6::AssemblyMode::A : rus6::AssemblyMode::B);
   } else if (assemblyMode_ == 2) {

@@ -4,8 +4,8 @@
 // leg{i}.<name>), the assembly branch (`assembly_mode` 0 = A, 1 = B, 2 = custom with leg{i}.sigma),
 // and the validated Model built from them on enterInitialization.
 //
-// A model parameter overrides the chosen set when its value differs from its start value (the
-// `default` set's value); one left at its start takes the chosen set's value.
+// A model parameter the user set (setReal) overrides the chosen set, even with the `default` set's
+// value (its start value); one never set takes the chosen set's value.
 #include <array>
 #include <memory>
 #include <string>
@@ -34,7 +34,8 @@ class ModelComponent : public sdk::ComponentBase {
   double parameterSet_ = 0, assemblyMode_ = 0;
   std::array<double, rus6::kLegs> sigma_{};
   std::vector<std::string> names_;
-  std::vector<double> values_, starts_;
+  std::vector<double> values_;
+  std::vector<ValueRef> refs_;  // of values_
   std::unique_ptr<rus6::Model> model_;
   rus6::Branch branch_{};
   double tolerance_ = 0;

@@ -6,7 +6,11 @@
 // restarted from the state (consistent v̇, λ for the current torques, quaternion projected to unit
 // norm) at the first step, after saveState and after restoreState, so that a run resumed from a
 // saved state repeats the original bit for bit.
+//
+// A crank may pass its dead centre in free motion (rus6.md §7.7): the branch sign σ_i then changes,
+// and the step that saw it returns a warning naming the leg; the plant never enforces a mode.
 #include <cmath>
+#include <sstream>
 
 #include "mechsim/core/error.hpp"
 #include "mechsim/rus6/joint_space.hpp"
@@ -106,8 +110,22 @@ class PlantComponent final : public ModelComponent {
     if (restartPending_) sim_->restart(t, pendingY_.size() ? pendingY_ : sim_->y());
     restartPending_ = false;
     pendingY_.resize(0);
+    const rus6::Vector6d before = sigma_;
     sim_->advanceTo(t + h);
     publish();
+    reportBranchChanges(before, t + h);
+  }
+
+  // Warns (the step's work is kept) naming every leg whose σ_i differs from before the step.
+  void reportBranchChanges(const rus6::Vector6d& before, double t) {
+    if (sigma_ == before) return;
+    std::ostringstream os;
+    for (int i = 0; i < rus6::kLegs; ++i)
+      if (sigma_[i] != before[i])
+        os << "leg " << i + 1 << ": branch sigma changed from " << std::showpos << before[i] << " to " << sigma_[i]
+           << std::noshowpos << "; ";
+    os << "by t = " << t << " s (a crank passed its dead centre in free motion, rus6.md §7.7)";
+    warn(os.str());
   }
 
   std::vector<double> saveInternalState() const override {

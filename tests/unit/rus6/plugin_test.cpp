@@ -1,9 +1,14 @@
-// The rus6 plugin layer: component lifecycle and errors, determinism of save/restore (§10 test 23),
-// and every member of the Mechanism contract.
+// The rus6 plugin layer: component lifecycle and errors, parameters given explicitly, the branch
+// change warning (§7.7), determinism of save/restore (§10 test 23), and every member of the
+// Mechanism contract.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
+#include <string>
+#include <vector>
 
+#include "mechsim/rus6/parameters.hpp"
 #include "mechsim/rus6_plugin/components.hpp"
 #include "rus6_test_helpers.hpp"
 
@@ -33,6 +38,17 @@ void setPort(Component& c, const std::string& name, const Eigen::VectorXd& value
   const Port& p = port(c, name);
   ASSERT_EQ(static_cast<Eigen::Index>(p.elements.size()), values.size());
   ASSERT_EQ(c.setReal(p.elements.data(), p.elements.size(), values.data()), Status::ok) << c.lastMessage();
+}
+double get(Component& c, const std::string& name) {
+  const ValueRef r = ref(c, name);
+  double x = 0;
+  EXPECT_EQ(c.getReal(&r, 1, &x), Status::ok) << c.lastMessage();
+  return x;
+}
+bool hasVariable(const Component& c, const std::string& name) {
+  for (const VariableInfo& v : c.info().variables)
+    if (v.name == name) return true;
+  return false;
 }
 Eigen::VectorXd getPort(Component& c, const std::string& name, Status expected = Status::ok) {
   const Port& p = port(c, name);
@@ -71,6 +87,92 @@ TEST(Rus6Plugin, PlantRefusesTheThesisSet) {
                                       "I_pp (verbatim from the RUS thesis §3.12) is not positive definite"),
             std::string::npos)
       << plant->lastMessage();
+}
+
+// Parameters that differ between the `thesis` and `default` sets (the inertias of §4.6), as the
+// component names them, each set explicitly to its `default` value (= its start value).
+void setDifferingParametersToDefault(Component& c) {
+  const rus6::Parameters thesis = rus6::parameterSet("thesis"), defaults = rus6::parameterSet("default");
+  int count = 0;
+  for (const std::string& name : rus6::parameterNames())
+    if (hasVariable(c, name) && rus6::getParameter(thesis, name) != rus6::getParameter(defaults, name)) {
+      set(c, name, rus6::getParameter(defaults, name));
+      ++count;
+    }
+  ASSERT_GT(count, 0);
+}
+
+TEST(Rus6Plugin, ParameterGivenExplicitlyOverridesTheSetEvenAtItsStartValue) {
+  // The plant refuses the thesis set for its platform inertia (PlantRefusesTheThesisSet); with the
+  // default set's values given explicitly it is the default model and is accepted.
+  auto plant = rus6_plugin::makePlantComponent();
+  set(*plant, "parameter_set", 1);
+  setDifferingParametersToDefault(*plant);
+  EXPECT_EQ(plant->enterInitialization(0, 0, 1), Status::ok) << plant->lastMessage();
+  // Inverse dynamics: thesis set + those values gives the default set's torques bit for bit (the
+  // same parameters, the same computation); the thesis set alone differs, so the check can fail.
+  auto defaults = rus6_plugin::makeInverseDynamicsComponent(), overridden = rus6_plugin::makeInverseDynamicsComponent(),
+       thesis = rus6_plugin::makeInverseDynamicsComponent();
+  for (Component* c : {overridden.get(), thesis.get()}) set(*c, "parameter_set", 1);
+  setDifferingParametersToDefault(*overridden);
+  const auto point = rus6::thesisTrajectory().at(3.0);  // accelerating: the inertias matter
+  for (Component* c : {defaults.get(), overridden.get(), thesis.get()}) {
+    ASSERT_EQ(c->enterInitialization(0, 0, 10), Status::ok) << c->lastMessage();
+    setPort(*c, "pose", point.position);
+    setPort(*c, "velocity", point.velocity);
+    setPort(*c, "acceleration", point.acceleration);
+    ASSERT_EQ(c->exitInitialization(), Status::ok) << c->lastMessage();
+  }
+  const Eigen::VectorXd expected = getPort(*defaults, "tau");
+  EXPECT_EQ(getPort(*overridden, "tau"), expected);
+  EXPECT_NE(getPort(*thesis, "tau"), expected);
+}
+
+// Gravity off, no torques, the platform thrown up and sideways (1 m/s up, 0.3 m/s along x) from
+// home: like a slider-crank, the cranks reach full extension (their dead centres) and carry
+// through, so σ_i flips; the sideways part makes the legs reach it at different steps. Each step
+// with flips returns a warning naming exactly the legs that flipped (§7.7), the work of the step is
+// kept, and steps without a flip are ok.
+TEST(Rus6Plugin, PlantWarnsNamingTheLegWhoseBranchChanges) {
+  auto plant = rus6_plugin::makePlantComponent();
+  set(*plant, "g", 0);
+  set(*plant, "start.v.z", 1.0);
+  set(*plant, "start.v.x", 0.3);
+  ASSERT_EQ(plant->enterInitialization(1e-8, 0, 1), Status::ok) << plant->lastMessage();
+  ASSERT_EQ(plant->exitInitialization(), Status::ok) << plant->lastMessage();
+  auto branches = [&] {
+    rus6::Vector6d s;
+    for (int i = 0; i < rus6::kLegs; ++i) s[i] = get(*plant, "leg" + std::to_string(i + 1) + ".branch");
+    return s;
+  };
+  ASSERT_EQ(branches(), (rus6::Vector6d() << 1, -1, 1, -1, 1, -1).finished());  // mode A at t0
+  const double energy = get(*plant, "energy"), h = 1e-3;
+  std::vector<int> flips(rus6::kLegs, 0);
+  int warningSteps = 0;
+  for (int k = 0; k < 250; ++k) {
+    const rus6::Vector6d before = branches();
+    const Status status = plant->doStep(k * h, h);
+    const std::string message = plant->lastMessage();  // before getReal clears it
+    const rus6::Vector6d after = branches();
+    ASSERT_EQ(status, before == after ? Status::ok : Status::warning) << "step " << k << ": " << message;
+    warningSteps += status == Status::warning;
+    for (int i = 0; i < rus6::kLegs; ++i) {
+      const std::string named = "leg " + std::to_string(i + 1) + ": branch sigma changed from " +
+                                (before[i] > 0 ? "+1 to -1" : "-1 to +1");
+      const bool flipped = before[i] != after[i];
+      EXPECT_EQ(message.find(named) != std::string::npos, flipped) << "step " << k << ": " << message;
+      flips[i] += flipped;
+    }
+  }
+  // The legs pass their dead centres at different steps, some not at all within 0.25 s, so the
+  // check above tells named legs from unnamed ones.
+  EXPECT_GE(warningSteps, 2);
+  EXPECT_NE(std::count(flips.begin(), flips.end(), 0), 0);
+  EXPECT_LE(*std::max_element(flips.begin(), flips.end()), 1);
+  // The passage is physical, not a numerical jump: energy kept (rtol 1e-8; the BDF drift over
+  // 0.25 s is below 1e-6 relative), constraints kept.
+  EXPECT_NEAR(get(*plant, "energy"), energy, 1e-5 * energy);
+  EXPECT_LT(get(*plant, "constraint_residual"), 1e-7);
 }
 
 TEST(Rus6Plugin, InverseDynamicsFormulationsAgreeAndThesisAxisNeedsTheThesisSystem) {
