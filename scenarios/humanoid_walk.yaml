@@ -7,9 +7,10 @@
 # ZMP path: id.zmp is the ZMP of the torques computed at each instant on the measured state (the
 # planned one plus the PD correction); plant.zmp is that of the weld force the plant carries under
 # those torques (a feedthrough output, so it answers the torques of the same instant, also at t0 and
-# at the support exchanges). Both use the model's default sole (heel 0.05 m behind S, toe 0.256 m
-# ahead, half width 0.045 m); the balanced sway keeps the ZMP about 0.5 mm inside its nearest edge
-# (the heel, at t ~ 0.02 s after each exchange, and the sides).
+# at the support exchanges); the two agree to round-off. Both use the model's default sole (heel
+# 0.05 m behind S, toe 0.256 m ahead, half width 0.045 m). The balanced sway keeps the planned ZMP
+# 0.53 mm inside its nearest edges (the heel ~0.02 s after each exchange, and the sides); in closed
+# loop the smallest margin is 0.17 mm (at t = 0.829 s), so the default sole holds throughout, narrowly.
 experiment:
   start: 0
   stop: 1

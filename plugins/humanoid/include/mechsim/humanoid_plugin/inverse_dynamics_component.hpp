@@ -4,6 +4,7 @@
 // selected mode (id.mode) and method (id.method: NOC or RNEA), the base residual, and — always from
 // physical mode, so that thesis-mode runs report where their ZMP goes — the ground wrench of each
 // foot about its sole point S, the ZMP (centre of pressure of the stance foot) and the weld flags.
+// Without a normal force there is no ZMP: zmp.defined = 0 and zmp.* is a finite stand-in (never NaN).
 #include <memory>
 
 #include "mechsim/humanoid/inverse_dynamics.hpp"
