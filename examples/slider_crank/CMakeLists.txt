@@ -13,7 +13,7 @@ find_package(mechsim 0.1 REQUIRED)
 
 # lib/mechsim_slider_crank.so in <build>/plugins, hidden symbols except the entry point.
 mechsim_add_plugin(NAME slider_crank
-  SOURCES src/parameters.cpp src/kinematics.cpp src/dynamics.cpp src/ggl_dae_model.cpp src/mechanism.cpp
+  SOURCES src/parameters.cpp src/kinematics.cpp src/dynamics.cpp src/mechanism.cpp
           src/plant.cpp src/ik_component.cpp src/inverse_dynamics_component.cpp src/plugin.cpp src/export.cpp
   LINK mechsim::core)
 

@@ -45,7 +45,7 @@ SliderCrankMechanism::SliderCrankMechanism() {
 
 void SliderCrankMechanism::rebuild(const Parameters& p) {
   auto model = std::make_unique<SliderCrank>(p);  // validates before anything changes
-  dae_ = std::make_unique<GglDaeModel>(*model);
+  dae_ = std::make_unique<mechsim::sdk::GglDaeModel>(*model);
   model_ = std::move(model);
 }
 

@@ -3,7 +3,7 @@
 // (crank.tau), one external load (slider.force), one assembly branch ("crank": 0 above, 1 below).
 #include <memory>
 
-#include "ggl_dae_model.hpp"
+#include "mechsim/sdk/ggl_dae_model.hpp"
 #include "mechsim/mechanism.hpp"
 #include "slider_crank.hpp"
 
@@ -34,7 +34,7 @@ class SliderCrankMechanism final : public mechsim::Mechanism {
 
   mechsim::MechanismDescription description_;
   std::unique_ptr<SliderCrank> model_;
-  std::unique_ptr<GglDaeModel> dae_;
+  std::unique_ptr<mechsim::sdk::GglDaeModel> dae_;
 };
 
 // Reads the "crank" branch: empty means above; throws InvalidInputError for anything but 0 or 1.

@@ -4,44 +4,33 @@
 #include "mechsim/blocks/quintic_trajectory.hpp"
 #include "mechsim/plugin.hpp"
 #include "mechsim/sdk/export.hpp"
+#include "mechsim/sdk/factory.hpp"
 
 namespace mechsim::blocks {
 
 namespace {
 
-// Construction allocates the variable table; a failure becomes nullptr, as the contract asks.
-template <class Make>
-Component* createOrNull(Make make) noexcept {
-  try {
-    return make();
-  } catch (...) {
-    return nullptr;
-  }
-}
-
-Component* createTrajectory() noexcept {
-  return createOrNull([] { return new QuinticTrajectory(); });
-}
-
-Component* createPoseError() noexcept {
-  return createOrNull([] { return new PoseError(); });
-}
+// A PD controller whose width is fixed by its kind, default-constructible for the SDK factory.
+template <int Width>
+struct PdOfWidth final : PdController {
+  PdOfWidth() : PdController(Width) {}
+};
 
 template <int Width>
 Component* createPd() noexcept {
-  return createOrNull([] { return new PdController(Width); });
+  return sdk::createComponent<PdOfWidth<Width>>();
 }
 
 constexpr const char* kPdDescription = "vector PD law with feedforward (width in the kind name)";
 
 const ComponentKind kKinds[] = {
-    {QuinticTrajectory::kKind, QuinticTrajectory::kDescription, &createTrajectory},
+    sdk::componentKind<QuinticTrajectory>(),
     {"controller.pd1", kPdDescription, &createPd<1>},   {"controller.pd2", kPdDescription, &createPd<2>},
     {"controller.pd3", kPdDescription, &createPd<3>},   {"controller.pd6", kPdDescription, &createPd<6>},
     {"controller.pd12", kPdDescription, &createPd<12>}, {"controller.pd18", kPdDescription, &createPd<18>},
     {"controller.pd22", kPdDescription, &createPd<22>}, {"controller.pd28", kPdDescription, &createPd<28>},
     {"controller.pd36", kPdDescription, &createPd<36>},
-    {PoseError::kKind, PoseError::kDescription, &createPoseError},
+    sdk::componentKind<PoseError>(),
 };
 static_assert(sizeof(kKinds) / sizeof(kKinds[0]) == 2 + kPdWidths.size(), "one PD kind per entry of kPdWidths");
 

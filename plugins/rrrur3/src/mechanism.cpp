@@ -7,6 +7,8 @@
 #include "mechsim/rrrur3/inverse_dynamics.hpp"
 #include "mechsim/rrrur3/thesis_trajectory.hpp"
 #include "mechsim/rrrur3_plugin/rrrur3_component.hpp"
+#include "mechsim/sdk/factory.hpp"
+#include "mechsim/sdk/ggl_dae_model.hpp"
 #include "mechsim/sdk/guard.hpp"
 
 namespace mechsim::rrrur3_plugin {
@@ -27,53 +29,14 @@ Vector6d fixed6(const Eigen::VectorXd& v, const char* what) {
 }
 
 // The DAE of §8.3 with the external load held at the mechanism's fe.* parameters.
-class DaeAdapter final : public DaeModel {
+class ClosedLoopDae {
  public:
-  DaeAdapter(const Model& model, const Vector6d& fe) : system_(model), dae_(system_) { system_.setExternalLoad(fe); }
-  int size() const noexcept override { return dae_.size(); }
-  int inputSize() const noexcept override { return 6; }
-  Eigen::VectorXd differentialIds() const override { return dae_.differentialIds(); }
-  Outcome residual(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, const Eigen::VectorXd& u,
-                   Eigen::VectorXd& r) const noexcept override {
-    return sdk::guardOutcome("rrrur3 DAE residual", [&] {
-      if (y.size() != size() || yp.size() != size() || u.size() != 6)
-        throw core::InvalidInputError("sizes must be y, y' = 60 and u = 6");
-      r.resize(size());
-      dae_.residual(t, y, yp, u, r);
-    });
-  }
-  Outcome consistentInitialValues(const JointState& j, const Eigen::VectorXd& u, Eigen::VectorXd& y,
-                                  Eigen::VectorXd& yp) const noexcept override {
-    return sdk::guardOutcome("rrrur3 consistent initial values", [&] {
-      dae_.consistentValues(0.0, fixed18(j.q, "q"), fixed18(j.v, "v"), fixed6(u, "u"), y, yp);
-    });
-  }
-  Outcome jointState(const Eigen::VectorXd& y, const Eigen::VectorXd& yp, JointState& j) const noexcept override {
-    return sdk::guardOutcome("rrrur3 joint state", [&] {
-      if (y.size() != size() || yp.size() != size()) throw core::InvalidInputError("y and y' must have 60 entries");
-      j.q = y.head(18);
-      j.v = y.segment(18, 18);
-      j.a = yp.segment(18, 18);
-    });
-  }
-  double constraintResidual(const Eigen::VectorXd& y) const noexcept override {
-    try {
-      return dae_.constraintResidual(y);
-    } catch (...) {
-      return NAN;
-    }
-  }
-  double energy(const Eigen::VectorXd& y) const noexcept override {
-    try {
-      return dae_.energy(y);
-    } catch (...) {
-      return NAN;
-    }
-  }
+  ClosedLoopDae(const Model& model, const Vector6d& fe) : system_(model), dae_(system_) { system_.setExternalLoad(fe); }
+  const DaeModel* model() const noexcept { return &dae_; }
 
  private:
   ClosedLoopSystem system_;
-  core::GglDae dae_;
+  sdk::GglDaeModel dae_;
 };
 
 class Rrrur3Mechanism final : public Mechanism {
@@ -181,8 +144,8 @@ class Rrrur3Mechanism final : public Mechanism {
 
   const DaeModel* dae() noexcept override {
     try {
-      if (!dae_) dae_ = std::make_unique<DaeAdapter>(*model_, fe_);
-      return dae_.get();
+      if (!dae_) dae_ = std::make_unique<ClosedLoopDae>(*model_, fe_);
+      return dae_->model();
     } catch (...) {
       return nullptr;
     }
@@ -217,17 +180,11 @@ class Rrrur3Mechanism final : public Mechanism {
   std::unique_ptr<Model> model_;
   Vector6d fe_ = Vector6d::Zero();
   NewtonEulerSolver solver_;
-  std::unique_ptr<DaeAdapter> dae_;
+  std::unique_ptr<ClosedLoopDae> dae_;
 };
 
 }  // namespace
 
-Mechanism* createMechanism() noexcept {
-  try {
-    return new Rrrur3Mechanism();
-  } catch (...) {
-    return nullptr;
-  }
-}
+Mechanism* createMechanism() noexcept { return sdk::createMechanism<Rrrur3Mechanism>(); }
 
 }  // namespace mechsim::rrrur3_plugin

@@ -5,24 +5,16 @@
 #include "mechsim/rrrur3_plugin/mechanism.hpp"
 #include "mechsim/rrrur3_plugin/plant_component.hpp"
 #include "mechsim/sdk/export.hpp"
+#include "mechsim/sdk/factory.hpp"
 
 namespace mechsim::rrrur3_plugin {
 
 namespace {
 
-template <class T>
-Component* create() noexcept {
-  try {
-    return new T();
-  } catch (...) {
-    return nullptr;
-  }
-}
-
 const ComponentKind kKinds[] = {
-    {IkComponent::kKind, IkComponent::kDescription, &create<IkComponent>},
-    {InverseDynamicsComponent::kKind, InverseDynamicsComponent::kDescription, &create<InverseDynamicsComponent>},
-    {PlantComponent::kKind, PlantComponent::kDescription, &create<PlantComponent>},
+    sdk::componentKind<IkComponent>(),
+    sdk::componentKind<InverseDynamicsComponent>(),
+    sdk::componentKind<PlantComponent>(),
 };
 
 }  // namespace

@@ -95,10 +95,10 @@ Finding checkIndependence(const ComponentFactory& make) {
   if (e.empty()) e = record(*a, kStartTime, ta);
   if (e.empty()) e = record(*b, kStartTime, tb);
   for (int k = 0; k < kSteps && e.empty(); ++k) {
-    const double t = kStartTime + k * kStepSize;
+    const double t = ta.times.back();  // the communication points of step(), so both runs see the same times
     e = both("setReal(inputs)", setIn);
     if (e.empty())
-      e = both("doStep", [&](Component& c, const Stimulus&) { return c.doStep(ta.times.back(), kStepSize); });
+      e = both("doStep", [&](Component& c, const Stimulus&) { return c.doStep(t, kStepSize); });
     if (e.empty()) e = record(*a, t + kStepSize, ta);
     if (e.empty()) e = record(*b, t + kStepSize, tb);
   }

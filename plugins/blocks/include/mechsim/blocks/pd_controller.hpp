@@ -18,7 +18,7 @@ namespace mechsim::blocks {
 // joints of rus6.
 inline constexpr std::array<int, 9> kPdWidths = {1, 2, 3, 6, 12, 18, 22, 28, 36};
 
-class PdController final : public sdk::ComponentBase {
+class PdController : public sdk::ComponentBase {
  public:
   // width must be one of kPdWidths (the plugin only creates those).
   explicit PdController(int width);

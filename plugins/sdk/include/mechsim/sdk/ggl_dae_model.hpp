@@ -1,10 +1,11 @@
 #pragma once
 // Adapts any models/core ConstrainedSystem to the DaeModel a Mechanism hands out: the GGL index-2
-// form y = (q, v, λ, μ), inputs u as the system defines them. Nothing here is slider-crank specific.
+// form y = (q, v, λ, μ), inputs u as the system defines them. Sizes are checked on every call and
+// model exceptions become an Outcome, so nothing throws across the plugin boundary.
 #include "mechsim/core/ggl_dae.hpp"
 #include "mechsim/mechanism.hpp"
 
-namespace slider_crank {
+namespace mechsim::sdk {
 
 class GglDaeModel final : public mechsim::DaeModel {
  public:
@@ -31,4 +32,4 @@ class GglDaeModel final : public mechsim::DaeModel {
   mechsim::core::GglDae ggl_;
 };
 
-}  // namespace slider_crank
+}  // namespace mechsim::sdk

@@ -1,11 +1,11 @@
-#include "ggl_dae_model.hpp"
+#include "mechsim/sdk/ggl_dae_model.hpp"
 
 #include <limits>
 #include <string>
 
 #include "mechsim/sdk/guard.hpp"
 
-namespace slider_crank {
+namespace mechsim::sdk {
 
 using mechsim::Outcome;
 
@@ -20,7 +20,7 @@ Outcome GglDaeModel::residual(double t, const Eigen::VectorXd& y, const Eigen::V
   for (auto check : {checkSize("residual", "y", y, size()), checkSize("residual", "y'", yp, size()),
                      checkSize("residual", "u", u, inputSize())})
     if (!check) return check;
-  return mechsim::sdk::guardOutcome("residual", [&] {
+  return guardOutcome("residual", [&] {
     r.resize(size());
     ggl_.residual(t, y, yp, u, r);
   });
@@ -32,7 +32,7 @@ Outcome GglDaeModel::consistentInitialValues(const mechsim::JointState& joints, 
                      checkSize("consistentInitialValues", "v", joints.v, system_.velocitySize()),
                      checkSize("consistentInitialValues", "u", u, inputSize())})
     if (!check) return check;
-  return mechsim::sdk::guardOutcome("consistentInitialValues",
+  return guardOutcome("consistentInitialValues",
                                     [&] { ggl_.consistentValues(0.0, joints.q, joints.v, u, y, yp); });
 }
 
@@ -41,7 +41,7 @@ Outcome GglDaeModel::jointState(const Eigen::VectorXd& y, const Eigen::VectorXd&
   for (auto check : {checkSize("jointState", "y", y, size()), checkSize("jointState", "y'", yp, size())})
     if (!check) return check;
   const int nq = system_.positionSize(), nv = system_.velocitySize();
-  return mechsim::sdk::guardOutcome("jointState", [&] {
+  return guardOutcome("jointState", [&] {
     joints.q = y.head(nq);
     joints.v = y.segment(nq, nv);
     joints.a = yp.segment(nq, nv);
@@ -64,4 +64,4 @@ double GglDaeModel::energy(const Eigen::VectorXd& y) const noexcept {
   }
 }
 
-}  // namespace slider_crank
+}  // namespace mechsim::sdk
