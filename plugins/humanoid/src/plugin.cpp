@@ -7,34 +7,17 @@
 #include "mechsim/humanoid_plugin/plant_component.hpp"
 #include "mechsim/plugin.hpp"
 #include "mechsim/sdk/export.hpp"
+#include "mechsim/sdk/factory.hpp"
 
 namespace mechsim::humanoid_plugin {
 
 namespace {
 
-// Construction allocates the variable table; a failure becomes nullptr, as the contract asks.
-template <class T>
-Component* create() noexcept {
-  try {
-    return new T();
-  } catch (...) {
-    return nullptr;
-  }
-}
-
-Mechanism* createMechanism() noexcept {
-  try {
-    return new HumanoidMechanism();
-  } catch (...) {
-    return nullptr;
-  }
-}
-
 const ComponentKind kKinds[] = {
-    {GaitComponent::kKind, GaitComponent::kDescription, &create<GaitComponent>},
-    {IkComponent::kKind, IkComponent::kDescription, &create<IkComponent>},
-    {InverseDynamicsComponent::kKind, InverseDynamicsComponent::kDescription, &create<InverseDynamicsComponent>},
-    {PlantComponent::kKind, PlantComponent::kDescription, &create<PlantComponent>},
+    sdk::componentKind<GaitComponent>(),
+    sdk::componentKind<IkComponent>(),
+    sdk::componentKind<InverseDynamicsComponent>(),
+    sdk::componentKind<PlantComponent>(),
 };
 
 }  // namespace
@@ -42,7 +25,7 @@ const ComponentKind kKinds[] = {
 const PluginDescriptor* humanoidPlugin() noexcept {
   static const PluginDescriptor descriptor{kAbiMajor, kAbiMinor, "humanoid", "1.0.0", kKinds,
                                            static_cast<std::uint32_t>(sizeof(kKinds) / sizeof(kKinds[0])),
-                                           &createMechanism};
+                                           &sdk::createMechanism<HumanoidMechanism>};
   return &descriptor;
 }
 

@@ -33,7 +33,10 @@ Outcome GglDaeModel::consistentInitialValues(const mechsim::JointState& joints, 
                      checkSize("consistentInitialValues", "u", u, inputSize())})
     if (!check) return check;
   return guardOutcome("consistentInitialValues",
-                                    [&] { ggl_.consistentValues(0.0, joints.q, joints.v, u, y, yp); });
+                                    [&] {
+                                      anchorAt(joints);
+                                      ggl_.consistentValues(0.0, joints.q, joints.v, u, y, yp);
+                                    });
 }
 
 Outcome GglDaeModel::jointState(const Eigen::VectorXd& y, const Eigen::VectorXd& yp,

@@ -7,7 +7,7 @@
 
 namespace mechsim::sdk {
 
-class GglDaeModel final : public mechsim::DaeModel {
+class GglDaeModel : public mechsim::DaeModel {
  public:
   explicit GglDaeModel(const mechsim::core::ConstrainedSystem& system) : system_(system), ggl_(system) {}
 
@@ -24,6 +24,11 @@ class GglDaeModel final : public mechsim::DaeModel {
   double energy(const Eigen::VectorXd& y) const noexcept override;
 
   const mechsim::core::GglDae& ggl() const noexcept { return ggl_; }
+
+ protected:
+  // Called with the joint state before consistent values are formed, for systems whose constraints
+  // are anchored where the motion starts (e.g. a foot welded where it stands). May throw.
+  virtual void anchorAt(const mechsim::JointState& /*joints*/) const {}
 
  private:
   mechsim::Outcome checkSize(const char* call, const char* what, const Eigen::VectorXd& x, int n) const;
