@@ -1,9 +1,15 @@
 // V37: the parameter sets `default` and `thesis` differ only in id.mode (spec §6.5). Checked on the
 // echo (every key, 17 digits) and on the behaviour: the thesis set switched back to physical mode
 // gives bit-identical inverse dynamics to the default set, so no hidden field differs either.
+// V36 (the rules of §6.6 not already in test_model_and_ik.cpp): non-PSD and massless-with-inertia
+// bodies rejected, a left key in a file mirrored when its right key is absent, geometry keys shared.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <sstream>
+
+#include "mechsim/core/error.hpp"
+#include "mechsim/core/tree_kinematics.hpp"
 
 #include "humanoid_test_util.hpp"
 #include "mechsim/humanoid/inverse_dynamics.hpp"
@@ -52,6 +58,33 @@ TEST(HumanoidParameterSets, DefaultAndThesisDifferOnlyInIdMode) {
     EXPECT_EQ(rDef.warning, rBack.warning) << trial;
   }
   EXPECT_EQ(mDef.tree().totalMass(), HumanoidModel(th).tree().totalMass());
+}
+
+TEST(HumanoidParameterSets, OverrideRulesOfTheParameterFile) {
+  HumanoidParameters p = HumanoidParameters::defaults();
+  // Eigenvalues of this matrix are −1, 1, 3: not positive semidefinite (the triangle inequality holds).
+  EXPECT_THROW(p.set("body.left.shank.inertia", {1.0, 1.0, 1.0, 2.0, 0.0, 0.0}), core::InvalidInputError);
+  // Zero mass is allowed only with zero inertia.
+  EXPECT_THROW(p.set("body.left.shank.mass", 0.0), core::InvalidInputError);
+  EXPECT_EQ(p.echo(), HumanoidParameters::defaults().echo());  // a rejected key changes nothing
+
+  // A file's left key is mirrored when its right key is absent; a geometry key moves both legs.
+  const std::string path = ::testing::TempDir() + "humanoid_v36.yaml";
+  std::ofstream(path) << "body.left.foot.com: [0.02, 0.01, -0.03]\ngeom.z65: 0.5\n";
+  HumanoidParameters f = HumanoidParameters::defaults();
+  f.loadFile(path);
+  const HumanoidModel model(f);
+  const auto lf = static_cast<std::size_t>(model.leg(Side::left).foot), rf = static_cast<std::size_t>(model.leg(Side::right).foot);
+  EXPECT_EQ(f.bodies[lf].com, Eigen::Vector3d(0.02, 0.01, -0.03));
+  EXPECT_EQ(f.bodies[rf].com, Eigen::Vector3d(0.02, -0.01, -0.03));
+  core::TreeData d(model.tree());
+  core::forwardKinematics(model.tree(), d, model.tree().neutralConfiguration());
+  for (Side s : {Side::left, Side::right}) {
+    const LegPoints lp = legPoints(model, d, s);
+    // Sums of table lengths at the zero pose: round-off only (1e-15 m).
+    EXPECT_LT((lp.knee - lp.hip - Eigen::Vector3d(0, 0, -0.5)).norm(), 1e-15) << sideName(s);
+    EXPECT_LT((lp.ankle - lp.hip - Eigen::Vector3d(0, 0, -0.838)).norm(), 1e-15) << sideName(s);
+  }
 }
 
 }  // namespace
