@@ -18,23 +18,25 @@ IkComponent::IkComponent() : HumanoidComponent(kKind, kDescription) {
   declareFrame("right.foot", "right.foot", Causality::input, foot_[1], "right foot point (ik.foot_point), toes frame");
   const auto& names = jointNames();
   std::vector<ValueRef> upper[3];
-  for (std::size_t j = 0; j < 8; ++j) {
-    const std::string n = names[14 + j] + ".in";
-    upper[0].push_back(addInput(n, &upperQ_[j], "rad", "upper-body joint angle, passed through"));
-    upper[1].push_back(addInput(n + ".dot", &upperV_[j], "rad/s", "upper-body joint rate, passed through"));
-    upper[2].push_back(addInput(n + ".ddot", &upperA_[j], "rad/s2", "upper-body joint acceleration, passed through"));
-  }
+  // Value references in §5 order: all positions, then all rates, then all accelerations.
+  for (std::size_t j = 0; j < 8; ++j)
+    upper[0].push_back(addInput(names[14 + j] + ".in", &upperQ_[j], "rad", "upper-body joint angle, passed through"));
+  for (std::size_t j = 0; j < 8; ++j)
+    upper[1].push_back(addInput(names[14 + j] + ".in.dot", &upperV_[j], "rad/s", "upper-body joint rate, passed through"));
+  for (std::size_t j = 0; j < 8; ++j)
+    upper[2].push_back(
+        addInput(names[14 + j] + ".in.ddot", &upperA_[j], "rad/s2", "upper-body joint acceleration, passed through"));
   addPort("upper", Causality::input, upper[0]);
   addPort("upper_rates", Causality::input, upper[1]);
   addPort("upper_accelerations", Causality::input, upper[2]);
 
   const std::vector<ValueRef> in = allInputs();
   std::vector<ValueRef> q, v, a;
-  for (std::size_t j = 0; j < names.size(); ++j) {
-    q.push_back(addOutput(names[j], &joints_.q[j], "rad", "joint angle", in));
+  for (std::size_t j = 0; j < names.size(); ++j) q.push_back(addOutput(names[j], &joints_.q[j], "rad", "joint angle", in));
+  for (std::size_t j = 0; j < names.size(); ++j)
     v.push_back(addOutput(names[j] + ".dot", &joints_.v[j], "rad/s", "joint rate", in));
+  for (std::size_t j = 0; j < names.size(); ++j)
     a.push_back(addOutput(names[j] + ".ddot", &joints_.a[j], "rad/s2", "joint acceleration", in));
-  }
   addPort("joints", Causality::output, q);
   addPort("joint_rates", Causality::output, v);
   addPort("joint_accelerations", Causality::output, a);

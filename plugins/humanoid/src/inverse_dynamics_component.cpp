@@ -15,11 +15,11 @@ InverseDynamicsComponent::InverseDynamicsComponent()
   declareFrame("pelvis", "pelvis", Causality::input, pelvis_, "pelvis point c");
   const auto& names = jointNames();
   std::vector<ValueRef> q, v, a;
-  for (std::size_t j = 0; j < names.size(); ++j) {
-    q.push_back(addInput(names[j], &joints_.q[j], "rad", "joint angle"));
-    v.push_back(addInput(names[j] + ".dot", &joints_.v[j], "rad/s", "joint rate"));
+  // Value references in §5 order: all positions, then all rates, then all accelerations.
+  for (std::size_t j = 0; j < names.size(); ++j) q.push_back(addInput(names[j], &joints_.q[j], "rad", "joint angle"));
+  for (std::size_t j = 0; j < names.size(); ++j) v.push_back(addInput(names[j] + ".dot", &joints_.v[j], "rad/s", "joint rate"));
+  for (std::size_t j = 0; j < names.size(); ++j)
     a.push_back(addInput(names[j] + ".ddot", &joints_.a[j], "rad/s2", "joint acceleration"));
-  }
   addPort("joints", Causality::input, q);
   addPort("joint_rates", Causality::input, v);
   addPort("joint_accelerations", Causality::input, a);

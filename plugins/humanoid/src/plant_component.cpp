@@ -23,10 +23,11 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
   addPort("tau", Causality::input, tau);
   std::vector<ValueRef> init = declareFrame("init.pelvis", "init.pelvis", Causality::input, initPelvis_,
                                             "initial pelvis (read at exitInitialization)", {}, false);
-  for (std::size_t j = 0; j < names.size(); ++j) {
+  // Value references in §5 order: all positions, then all rates.
+  for (std::size_t j = 0; j < names.size(); ++j)
     iq.push_back(addInput("init." + names[j], &init_.q[j], "rad", "initial joint angle (read at exitInitialization)"));
+  for (std::size_t j = 0; j < names.size(); ++j)
     iv.push_back(addInput("init." + names[j] + ".dot", &init_.v[j], "rad/s", "initial joint rate (read at exitInitialization)"));
-  }
   addPort("init.joints", Causality::input, iq);
   addPort("init.joint_rates", Causality::input, iv);
   init.insert(init.end(), iq.begin(), iq.end());
@@ -37,10 +38,9 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
   addOutput("pelvis.theta", &zyz_[1], "rad", "pelvis ZYZ theta", init);
   addOutput("pelvis.psi", &zyz_[2], "rad", "pelvis ZYZ psi", init);
   std::vector<ValueRef> q, v;
-  for (std::size_t j = 0; j < names.size(); ++j) {
-    q.push_back(addOutput(names[j], &joints_.q[j], "rad", "joint angle", init));
+  for (std::size_t j = 0; j < names.size(); ++j) q.push_back(addOutput(names[j], &joints_.q[j], "rad", "joint angle", init));
+  for (std::size_t j = 0; j < names.size(); ++j)
     v.push_back(addOutput(names[j] + ".dot", &joints_.v[j], "rad/s", "joint rate", init));
-  }
   addPort("joints", Causality::output, q);
   addPort("joint_rates", Causality::output, v);
   // The weld force is algebraic: it answers the torques applied at the same instant (direct

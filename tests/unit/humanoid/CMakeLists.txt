@@ -1,3 +1,3 @@
 mechsim_add_gtest(NAME test_humanoid_plugin
-  SOURCES test_components.cpp test_mechanism.cpp test_component_robustness.cpp
+  SOURCES test_components.cpp test_mechanism.cpp test_component_robustness.cpp test_interface.cpp
   LINK mechsim_humanoid_components)
