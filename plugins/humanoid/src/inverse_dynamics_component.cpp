@@ -102,6 +102,8 @@ void InverseDynamicsComponent::evaluateOutputs() {
   id_->compute(q_, v_, a_, stance, result_);
   if (physicalId_) physicalId_->compute(q_, v_, a_, stance, physical_);
   const humanoid::InverseDynamicsResult& ground = physicalId_ ? physical_ : result_;
+  // Double support, no support or a lifting foot: a status warning (spec §10.4), outputs still valid.
+  if (!ground.warning.empty()) warn(ground.warning);
   for (int j = 0; j < humanoid::kJoints; ++j) tau_[static_cast<std::size_t>(j)] = result_.tau[j];
   for (int i = 0; i < 6; ++i) baseResidual_[static_cast<std::size_t>(i)] = result_.baseResidual[i];
   bool normal = true, inside = true, friction = true;

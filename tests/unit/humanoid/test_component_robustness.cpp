@@ -47,13 +47,18 @@ std::string firstDifference(const Component& c, const std::vector<double>& a, co
 }
 
 // Sets every input `<prefix><name>` of `to` from the output `<name>` of `from`.
-void wire(Component& from, Component& to, const std::string& prefix = "") {
+// Reading `from` must give ok, or also a warning if `mayWarn` (a component warns once, at the
+// evaluation that has something to report, not again on each later read of the same outputs).
+void wire(Component& from, Component& to, const std::string& prefix = "", bool mayWarn = false) {
   for (const auto& v : to.info().variables) {
     if (v.causality != Causality::input || v.name.rfind(prefix, 0) != 0) continue;
     const std::string name = v.name.substr(prefix.size());
     for (const auto& w : from.info().variables)
       if (w.causality == Causality::output && w.name == name) {
-        ASSERT_EQ(set(to, v.name, get(from, w.name)), Status::ok) << to.lastMessage();
+        double x = 0.0;
+        const Status s = from.getReal(&w.valueRef, 1, &x);
+        EXPECT_TRUE(s == Status::ok || (mayWarn && s == Status::warning)) << from.lastMessage();
+        ASSERT_EQ(set(to, v.name, x), Status::ok) << to.lastMessage();
       }
   }
 }
@@ -65,18 +70,19 @@ struct Rig {
   IkComponent ik;
   InverseDynamicsComponent id;
   PlantComponent plant;
+  Status idStatus = Status::ok;  // of the inverse dynamics' outputs (a warning when a stance foot would lift)
   void start(double t) {
     for (Component* c : {static_cast<Component*>(&gait), static_cast<Component*>(&ik), static_cast<Component*>(&id),
                          static_cast<Component*>(&plant)})
       ASSERT_EQ(c->enterInitialization(1e-8, t, 2.0), Status::ok) << c->lastMessage();
     for (Component* c : {static_cast<Component*>(&gait), static_cast<Component*>(&ik), static_cast<Component*>(&id)})
-      ASSERT_EQ(c->exitInitialization(), Status::ok) << c->lastMessage();
+      ASSERT_EQ(c->exitInitialization(), c == &id ? idStatus : Status::ok) << c->lastMessage();
     wire(gait, ik);
     wire(gait, id);
     wire(ik, id);
     wire(gait, plant, "init.");
     wire(ik, plant, "init.");
-    wire(id, plant);
+    wire(id, plant, "", idStatus == Status::warning);
   }
 };
 
@@ -143,6 +149,7 @@ TEST(HumanoidRobustness, ZmpWithoutNormalForceIsFlaggedUndefinedAndFinite) {
     ASSERT_EQ(set(*c, "gravity", 0.0), Status::ok);
   // The gait needs g > 0 for its pendulum: drive the chain from the g = 9.81 gait's pose at rest.
   ASSERT_EQ(set(rig.gait, "gravity", 9.81), Status::ok);
+  rig.idStatus = Status::warning;  // spec §10.4: f_z <= 0 warns "foot would lift"
   rig.start(0.0);
   for (const char* n : {"pelvis.vx", "pelvis.wx.dot", "pelvis.vx.dot", "pelvis.vz.dot"}) ASSERT_EQ(set(rig.id, n, 0.0), Status::ok);
   for (const auto& j : jointNames()) {
@@ -157,13 +164,20 @@ TEST(HumanoidRobustness, ZmpWithoutNormalForceIsFlaggedUndefinedAndFinite) {
   const double Sx = get(rig.ik, "left.sole.x"), Sy = get(rig.ik, "left.sole.y");  // left stance at t = 0
   for (Component* c : {static_cast<Component*>(&rig.id), static_cast<Component*>(&rig.plant)}) {
     const std::string kind = c->info().kind;
-    EXPECT_EQ(get(*c, "zmp.defined"), 0.0) << kind;
-    EXPECT_EQ(get(*c, "weld.normal_positive"), 0.0) << kind;
-    EXPECT_EQ(get(*c, "weld.holds"), 0.0) << kind;
+    auto value = [&](const std::string& name) {  // the inverse dynamics may repeat its warning
+      const ValueRef r = test::ref(*c, name);
+      double x = 0.0;
+      const Status s = c->getReal(&r, 1, &x);
+      EXPECT_TRUE(s == Status::ok || (c == &rig.id && s == Status::warning)) << kind << " " << name << ": " << c->lastMessage();
+      return x;
+    };
+    EXPECT_EQ(value("zmp.defined"), 0.0) << kind;
+    EXPECT_EQ(value("weld.normal_positive"), 0.0) << kind;
+    EXPECT_EQ(value("weld.holds"), 0.0) << kind;
     // The documented stand-in: the stance sole point S (the plant has not moved in 1 ms at rest
     // without forces: 1e-9 m).
-    EXPECT_NEAR(get(*c, "zmp.x"), Sx, 1e-9) << kind;
-    EXPECT_NEAR(get(*c, "zmp.y"), Sy, 1e-9) << kind;
+    EXPECT_NEAR(value("zmp.x"), Sx, 1e-9) << kind;
+    EXPECT_NEAR(value("zmp.y"), Sy, 1e-9) << kind;
     for (double x : read(*c)) EXPECT_TRUE(std::isfinite(x)) << kind;
   }
 }
