@@ -2,6 +2,7 @@
 // (V14), energy/skew property (V15), thesis-mode results (V20, V24, V25) and physical mode (V22).
 #include <gtest/gtest.h>
 
+#include "gait_run.hpp"
 #include "humanoid_test_util.hpp"
 #include "mechsim/core/crba.hpp"
 #include "mechsim/core/rnea.hpp"
@@ -151,35 +152,6 @@ TEST(HumanoidNoc, KineticEnergyRateEqualsPowerWithoutGravity) {
   const double power = s.v.dot(noc.b(s.a, Eigen::VectorXd::Zero(6 * kBodyCount)));
   // Central difference h = 1e-5 on O(100) J: truncation + round-off ~1e-8 relative.
   EXPECT_NEAR(centralDifference(energy, 0.0, 1e-5)[0], power, 1e-7 * std::max(1.0, std::abs(power)));
-}
-
-// Thesis- and physical-mode inverse dynamics along the R1 gait.
-struct GaitRun {
-  std::vector<double> t;
-  std::vector<InverseDynamicsResult> r;
-  std::vector<GaitSample> g;
-};
-
-GaitRun runGait(const HumanoidModel& model, const GaitParameters& gp, double dt = 0.01) {
-  LegIk ik(model);
-  HumanoidInverseDynamics id(model);
-  const Gait gait(gp);
-  GaitRun run;
-  for (double t = 0.0; t <= gait.endTime() + 1e-12; t += dt) {
-    const GaitSample g = gait.sample(t);
-    IkTarget target;
-    target.pelvis = g.pelvis;
-    target.foot[0] = g.ankle[0];
-    target.foot[1] = g.ankle[1];
-    Eigen::VectorXd q, v, a;
-    ik.solve(target, IkLevel::acceleration, q, v, a);
-    InverseDynamicsResult r;
-    id.compute(q, v, a, g.stance, r);
-    run.t.push_back(t);
-    run.r.push_back(r);
-    run.g.push_back(g);
-  }
-  return run;
 }
 
 TEST(HumanoidThesisMode, FrontalTorquesZeroAndStanceAnkleConstantAndEqual) {
