@@ -1,5 +1,5 @@
 mechsim_add_gtest(NAME test_humanoid_model
-  SOURCES test_model_and_ik.cpp test_dynamics.cpp test_gait.cpp test_balance.cpp test_forward_dynamics.cpp test_double_support.cpp test_parameter_sets.cpp test_thesis_shapes.cpp test_zyz_form.cpp test_toe_unlock.cpp
+  SOURCES test_model_and_ik.cpp test_dynamics.cpp test_gait.cpp test_balance.cpp test_forward_dynamics.cpp test_double_support.cpp test_parameter_sets.cpp test_thesis_shapes.cpp test_zyz_form.cpp test_toe_unlock.cpp test_leg_chains.cpp
   LINK mechsim::humanoid_model)
 
 # Scenario files run through the real command-line program and plugin.
