@@ -45,6 +45,31 @@ TEST(HumanoidThesisScenario, RunsAndPlotsTheThesisFigures) {
   EXPECT_LT(std::abs(hip[100] - hip[99]), 0.02);
   EXPECT_GT(std::abs(hipTau[100] - hipTau[99]), 5.0);
 
+  // V29 (the App. A–C curves, plotted below): the thesis gives no numbers, and a snapshot of our own
+  // output would not be an independent reference, so the plotted columns are checked against each
+  // other instead. Feet flat and pelvis upright: θ_32 + θ_76 + θ_98 = 0 (round-off, 1e-12 rad).
+  // Rates and accelerations equal central differences of the recorded angles and rates at 5 ms,
+  // away from the exchange rows (the accelerations jump there): the O(h²) truncation stays below 1 %
+  // of each column's range (measured: below 0.3 %).
+  for (const char* side : {"left.", "right."}) {
+    const std::string ik = std::string("ik.") + side;
+    const auto h32 = r.values(ik + "hip_pitch [rad]"), k76 = r.values(ik + "knee [rad]"), a98 = r.values(ik + "ankle_pitch [rad]");
+    for (std::size_t i = 0; i < t.size(); ++i) EXPECT_LT(std::abs(h32[i] + k76[i] + a98[i]), 1e-12) << side << t[i];
+    for (const char* joint : {"hip_pitch", "knee", "ankle_pitch"}) {
+      const auto q = r.values(ik + joint + " [rad]"), v = r.values(ik + joint + ".dot [rad/s]"),
+                 a = r.values(ik + joint + ".ddot [rad/s2]");
+      const auto range = [](const std::vector<double>& x) {
+        return *std::max_element(x.begin(), x.end()) - *std::min_element(x.begin(), x.end());
+      };
+      for (std::size_t i = 1; i + 1 < t.size(); ++i) {
+        if (i >= 99 && i <= 101) continue;  // the exchange at row 100 (t = 0.5 s)
+        const double h = t[i + 1] - t[i - 1];
+        EXPECT_NEAR((q[i + 1] - q[i - 1]) / h, v[i], 0.01 * range(v)) << side << joint << " t " << t[i];
+        EXPECT_NEAR((v[i + 1] - v[i - 1]) / h, a[i], 0.01 * range(a)) << side << joint << " t " << t[i];
+      }
+    }
+  }
+
   ASSERT_EQ(runMechsim(dir, "plot humanoid_thesis.csv"), 0) << log(dir);
   for (const char* png : {"humanoid_thesis_id_N.m.png", "humanoid_thesis_ik_rad.png", "humanoid_thesis_ik_rad_s.png",
                           "humanoid_thesis_ik_rad_s2.png", "humanoid_thesis_id_m.png"}) {
