@@ -2,6 +2,21 @@
 
 namespace mechsim::host {
 
+namespace {
+
+// Spins (yielding) until `ready` holds or kSpin has passed; returns whether it holds.
+template <class Ready>
+bool spinUntil(Ready ready) {
+  const auto deadline = std::chrono::steady_clock::now() + StepPool::kSpin;
+  while (!ready()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::yield();
+  }
+  return true;
+}
+
+}  // namespace
+
 StepPool::StepPool(unsigned threads) {
   for (unsigned i = 1; i < threads; ++i) workers_.emplace_back([this] { work(); });
 }
@@ -44,20 +59,27 @@ void StepPool::run(std::size_t count, const std::function<void(std::size_t)>& ta
   }
   wake_.notify_all();
   drain();
-  std::unique_lock<std::mutex> lock(mutex_);
-  finished_.wait(lock, [this] { return done_ == count_; });
+  const auto allDone = [this, count] { return done_ == count; };
+  std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+  if (!spinUntil(allDone)) {
+    lock.lock();
+    finished_.wait(lock, allDone);
+  } else {
+    lock.lock();
+  }
   count_ = 0;  // a worker waking late finds nothing to take
 }
 
 void StepPool::work() {
   std::uint64_t seen = 0;
+  const auto released = [&] { return stopping_.load() || batch_ != seen; };
   for (;;) {
-    {
+    if (!spinUntil(released)) {
       std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [&] { return stopping_ || batch_ != seen; });
-      if (stopping_) return;
-      seen = batch_;
+      wake_.wait(lock, released);
     }
+    if (stopping_) return;
+    seen = batch_;
     drain();
   }
 }
