@@ -177,7 +177,14 @@ void DaeIntegrator::correctInitialValues(double firstOutputTime) {
   yp_ = view(m.yp);
 }
 
-void DaeIntegrator::advanceTo(double tout) {
+void DaeIntegrator::advanceTo(double tout) { advanceTo(tout, tout); }
+
+void DaeIntegrator::advanceTo(double tout, double horizon) {
+  if (!(horizon >= tout)) {
+    std::ostringstream os;
+    os << "DaeIntegrator::advanceTo(" << tout << ", " << horizon << "): the horizon is before the output time";
+    throw InvalidInputError(os.str());
+  }
   if (!(tout > t_)) {
     if (tout == t_) return;
     std::ostringstream os;
@@ -185,7 +192,7 @@ void DaeIntegrator::advanceTo(double tout) {
     throw InvalidInputError(os.str());
   }
   Impl& m = *impl_;
-  m.check(IDASetStopTime(m.ida, tout), "IDASetStopTime", t_);  // never step past the communication point
+  m.check(IDASetStopTime(m.ida, horizon), "IDASetStopTime", t_);  // never step past the horizon
   realtype reached = t_;
   const int flag = IDASolve(m.ida, tout, &reached, m.y, m.yp, IDA_NORMAL);
   if (flag < 0) {

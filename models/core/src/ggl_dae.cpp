@@ -1,5 +1,6 @@
 #include "mechsim/core/ggl_dae.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
 
@@ -107,6 +108,16 @@ void GglDae::consistentValues(double t, ConstVectorRef q, ConstVectorRef v, Cons
   system_.positionRate(q, v, qdot);
   yp.segment(0, nq_) = qdot;
   yp.segment(nq_, nv_) = vdot;
+}
+
+Eigen::VectorXd GglDae::convergedDriftMultiplier(ConstVectorRef y, ConstVectorRef yp) const {
+  const auto q = y.segment(0, nq_);
+  Eigen::MatrixXd phiQ, J;
+  system_.constraintJacobians(q, phiQ, J);
+  Eigen::VectorXd defect(nq_);
+  system_.positionRate(q, y.segment(nq_, nv_), defect);
+  defect = yp.segment(0, nq_) - defect;
+  return -(phiQ * phiQ.transpose()).ldlt().solve(phiQ * defect);
 }
 
 double GglDae::constraintResidual(ConstVectorRef y) const {

@@ -125,6 +125,7 @@ void ForwardSimulation::restart(double t, const Eigen::VectorXd& y) {
 }
 
 void ForwardSimulation::advanceTo(double t) { integrator_->advanceTo(t); }
+void ForwardSimulation::advanceTo(double t, double horizon) { integrator_->advanceTo(t, horizon); }
 double ForwardSimulation::time() const noexcept { return integrator_->time(); }
 const Eigen::VectorXd& ForwardSimulation::y() const noexcept { return integrator_->y(); }
 const Eigen::VectorXd& ForwardSimulation::yp() const noexcept { return integrator_->yp(); }
@@ -147,7 +148,7 @@ Monitor ForwardSimulation::monitor() const {
   Eigen::MatrixXd phiQ, J;
   system_.constraintJacobians(q, phiQ, J);
   m.velocityResidual = (J * v).cwiseAbs().maxCoeff();
-  m.multiplierNorm = x.segment(nq + nv + nc, nc).cwiseAbs().maxCoeff();
+  m.multiplierNorm = dae_.convergedDriftMultiplier(x.head(kDaeSize), yp().head(kDaeSize)).cwiseAbs().maxCoeff();
   m.energy = system_.energy(q, v);
   m.work = x[kWork];
   return m;

@@ -70,7 +70,7 @@ class PlantComponent final : public ModelComponent {
     addOutput("residual.position", &monitor_.positionResidual, "m", "max |Phi_i|");
     addOutput("residual.velocity", &monitor_.velocityResidual, "m/s", "max |Phi_v v|");
     addOutput("residual.norm", &monitor_.normResidual, "1", "| |q_p| - 1 |");
-    addOutput("residual.mu", &monitor_.multiplierNorm, "m/s", "max |mu| (GGL multipliers)");
+    addOutput("residual.mu", &monitor_.multiplierNorm, "m/s", "max |mu*| (GGL drift multipliers, GglDae::convergedDriftMultiplier)");
     addOutput("energy", &monitor_.energy, "J", "kinetic + potential energy");
     addOutput("work", &monitor_.work, "J", "input work of torques and tool loads since the start");
     for (int i = 0; i < rus6::kLegs; ++i) {

@@ -52,6 +52,29 @@ TEST(DaeIntegrator, IntegratesDecayToTheExactSolutionAndStopsAtEachPoint) {
   EXPECT_LE(latestResidualTime, 5.0);
 }
 
+TEST(DaeIntegrator, AHorizonLetsItStepPastOutputsAndInterpolate) {
+  double latestResidualTime = 0.0;
+  DaeIntegrator integrator(
+      2,
+      [&](double t, ConstVectorRef y, ConstVectorRef yp, VectorRef r) {
+        latestResidualTime = std::max(latestResidualTime, t);
+        decayResidual(t, y, yp, r);
+      },
+      kIds, tightOptions());
+  integrator.reinitialize(0.0, exactDecay(0.0), Eigen::Vector2d(-1.0, 0.0));
+  EXPECT_THROW(integrator.advanceTo(0.5, 0.25), InvalidInputError);
+  for (int k = 1; k <= 20; ++k) {
+    const double tout = 0.1 * k;
+    integrator.advanceTo(tout, 2.0);
+    EXPECT_EQ(integrator.time(), tout);
+    // Interpolation is of the method's order, so the stepping bound (1e-8 relative) still holds.
+    EXPECT_LT((integrator.y() - exactDecay(tout)).cwiseAbs().maxCoeff(), 1e-8 * std::exp(-tout)) << tout;
+  }
+  EXPECT_LE(latestResidualTime, 2.0);
+  const long steps = integrator.statistics().steps;
+  EXPECT_LT(steps, 200);  // not one landing per output: the free steps grow to ~0.1 s and beyond
+}
+
 TEST(DaeIntegrator, AnalyticJacobianGivesTheSameSolution) {
   DaeIntegrator integrator(2, decayResidual, kIds, tightOptions(),
                            [](double, double cj, ConstVectorRef, ConstVectorRef, Eigen::MatrixXd& J) {

@@ -153,6 +153,22 @@ TEST(CartesianPendulum, GglLayoutAndConsistentValuesOfAMovingState) {
   EXPECT_NEAR(dae.energy(y), 0.5 * kMass * 9.0 + kMass * kGravity * q[1], 1e-14);
 }
 
+TEST(CartesianPendulum, ConvergedDriftMultiplierSolvesTheKinematicRows) {
+  const CartesianPendulum pendulum(kMass, kLength, kGravity);
+  const GglDae dae(pendulum);
+  const double theta = 0.4;
+  const Eigen::Vector2d q(kLength * std::sin(theta), -kLength * std::cos(theta));
+  const Eigen::Vector2d v = 2.0 * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+  Eigen::VectorXd y, yp, r(6);
+  dae.consistentValues(0.0, q, v, Eigen::VectorXd(), y, yp);
+  EXPECT_LT(dae.convergedDriftMultiplier(y, yp).cwiseAbs().maxCoeff(), 1e-15);  // q̇ = G v exactly
+  // q̇ = G v − Φ_qᵀ μ0 makes F_q = 0 with μ = μ0, whatever the μ stored in y; rounding ~ eps·|v|/L.
+  const double mu0 = 3e-7;
+  yp.head(2) = v - q * mu0;  // Φ_qᵀ = q
+  y[5] = 0.25;
+  EXPECT_NEAR(dae.convergedDriftMultiplier(y, yp)[0], mu0, 1e-15);
+}
+
 TEST(CartesianPendulum, AccelerationsAtRestAreGravityAlongTheTangent) {
   const CartesianPendulum pendulum(kMass, kLength, kGravity);
   const GglDae dae(pendulum);

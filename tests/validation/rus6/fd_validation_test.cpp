@@ -25,17 +25,19 @@ SimulationOptions tight(double rtol = 1e-10) {
   return o;
 }
 
-// Test 21: drift bounds, checked at every output point of tests 19, 20 and 22. The bound on the
-// GGL multiplier μ is 1e-5, not the spec's 1e-9: μ corrects the BDF local error in the constraint
-// directions, ~ (local error)/h ≈ 1e-11 m / 1e-3 s at rtol 1e-10, and IDA converges it only to about
-// its absolute tolerance (1e-6, SimulationOptions; measured up to 1.3e-6); a tighter tolerance makes
-// the first steps fail.
+// Test 21: drift bounds, checked at every output point of tests 19, 20 and 22. The outputs are
+// interpolated (advanceTo with a horizon), since landing IDA on each one forces tiny last steps.
+// The bound on the GGL multiplier is 1e-7 m/s, not the spec's 1e-9: μ absorbs the BDF local error
+// in the constraint directions, μ ≈ LTE/h ≤ (rtol·|q| + atol)/h ≈ 2e-8 m/s at rtol 1e-10 and the
+// h ≈ 1.5 ms IDA takes, and the corrector converges it only to a fraction of its tolerance. The
+// monitor reports μ* (GglDae::convergedDriftMultiplier), the multiplier of IDA's (q, q̇, v) without
+// the Newton error of the μ iterate; measured max |μ*| 3.9e-8 (free fall), the iterate 4.6e-7.
 void expectSmallDrift(const ForwardSimulation& sim) {
   const Monitor m = sim.monitor();
   EXPECT_LE(m.positionResidual, 1e-9) << "t=" << sim.time();
   EXPECT_LE(m.normResidual, 1e-10) << "t=" << sim.time();
   EXPECT_LE(m.velocityResidual, 1e-8) << "t=" << sim.time();
-  EXPECT_LE(m.multiplierNorm, 1e-5) << "t=" << sim.time();
+  EXPECT_LE(m.multiplierNorm, 1e-7) << "t=" << sim.time();
 }
 
 // Test 19: τ = 0, gravity on, falling from rest at home for 0.1 s.
@@ -46,7 +48,7 @@ double fallingEnergyError(double rtol) {
   const double e0 = sim.monitor().energy;
   double worst = 0;
   for (int k = 1; k <= 20; ++k) {
-    sim.advanceTo(0.005 * k);
+    sim.advanceTo(0.005 * k, 0.1);
     worst = std::max(worst, std::abs(sim.monitor().energy - e0));
     if (rtol <= 1e-10) expectSmallDrift(sim);
   }
@@ -71,7 +73,7 @@ TEST(Rus6ForwardDynamicsValidation, KineticEnergyIsConservedWithoutGravity) {
   const double t0 = sim.monitor().energy;
   ASSERT_GT(t0, 0.0);
   for (int k = 1; k <= 20; ++k) {
-    sim.advanceTo(0.05 * k);
+    sim.advanceTo(0.05 * k, 1.0);
     EXPECT_LE(std::abs(sim.monitor().energy - t0), 1e-7 * t0) << "t=" << sim.time();
     expectSmallDrift(sim);
   }
@@ -94,7 +96,7 @@ TEST(Rus6ForwardDynamicsValidation, EnergyChangeEqualsInputWork) {
   double largestWork = 0;
   std::vector<std::pair<double, double>> samples;
   for (int k = 1; k <= 20; ++k) {
-    sim.advanceTo(0.025 * k);
+    sim.advanceTo(0.025 * k, 0.5);
     const Monitor m = sim.monitor();
     samples.push_back({m.energy - e0, m.work});
     largestWork = std::max(largestWork, std::abs(m.work));
@@ -158,7 +160,7 @@ TEST(Rus6ForwardDynamicsValidation, OpenLoopInverseDynamicsTorquesFollowTheTraje
       sim.start(t0, solveTrajectory(model, t0, mode));
       for (int k = 1; k <= 20; ++k) {
         const double t = t0 + 0.025 * k;
-        sim.advanceTo(t);
+        sim.advanceTo(t, t0 + 0.5);
         const PoseError e = poseError(sim.state().platform, solveTrajectory(model, t, mode).platform);
         EXPECT_LE(e.position, 1e-6) << modeName(mode) << " t=" << t;
         EXPECT_LE(e.orientation, 1e-5) << modeName(mode) << " t=" << t;

@@ -69,6 +69,12 @@ class GglDae {
   void accelerations(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u, Eigen::VectorXd& vdot,
                      Eigen::VectorXd& lambda) const;
 
+  // The drift multiplier that solves F_q = 0 in least squares for given (q, q̇, v):
+  // μ* = −(Φ_q Φ_qᵀ)⁻¹ Φ_q (q̇ − G v). It measures how far the discrete q̇ leaves the constraint
+  // manifold (BDF: ~ local error / h). IDA's own μ iterate equals it only up to the Newton
+  // tolerance on μ, which the index-2 rounding keeps loose (see absoluteTolerances).
+  Eigen::VectorXd convergedDriftMultiplier(ConstVectorRef y, ConstVectorRef yp) const;
+
   // Max-norm of Φ(q) and J(q) v.
   double constraintResidual(ConstVectorRef y) const;
   double energy(ConstVectorRef y) const;

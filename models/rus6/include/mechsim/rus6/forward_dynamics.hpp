@@ -24,7 +24,7 @@ class ForwardDynamicsSystem : public core::ConstrainedSystem {
   static constexpr int kPositions = 25, kVelocities = 24, kConstraints = 18, kInputs = 6;
   static constexpr int kPlatform = 18;  // offset of r (in q) and V_p (in v)
   static constexpr int kQuaternion = 21;
-  static constexpr double kNormStabilization = 10.0;  // 1/s
+  static constexpr double kNormStabilization = 100.0;  // 1/s
 
   // Throws InvalidInputError with the §7.6 refusal unless every inertia is physical.
   ForwardDynamicsSystem(const Model& model, ToolLoad load);

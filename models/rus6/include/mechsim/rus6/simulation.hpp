@@ -38,7 +38,7 @@ struct Monitor {
   double positionResidual = 0;  // max |Φ_i| (m)
   double normResidual = 0;      // |‖q_p‖ − 1|
   double velocityResidual = 0;  // max |Φ_v v| (m/s)
-  double multiplierNorm = 0;    // max |μ|
+  double multiplierNorm = 0;    // max |μ*|, μ* = GglDae::convergedDriftMultiplier (m/s)
   double energy = 0;            // E = T + V (J)
   double work = 0;              // W(t) (J)
 };
@@ -62,6 +62,8 @@ class ForwardSimulation {
   // for the torques at t, μ = 0. The plant calls this at every communication point.
   void restart(double t, const Eigen::VectorXd& y);
   void advanceTo(double t);
+  // For torque functions of time (no sample-and-hold): IDA may step past t up to `horizon`.
+  void advanceTo(double t, double horizon);
 
   double time() const noexcept;
   const Eigen::VectorXd& y() const noexcept;
