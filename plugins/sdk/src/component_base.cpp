@@ -165,8 +165,11 @@ Status ComponentBase::exitInitialization() noexcept {
   if (!succeeded(s)) return s;
   phase_ = Phase::stepping;
   outputsStale_ = true;
+  const std::string hookMessage = message_;  // a warning of the hook: the refresh clears message_
   const Status outputs = refreshOutputs();
-  return succeeded(outputs) ? std::max(s, outputs) : outputs;
+  if (!succeeded(outputs)) return outputs;
+  if (!hookMessage.empty()) message_ = message_.empty() ? hookMessage : hookMessage + "; " + message_;
+  return std::max(s, outputs);
 }
 
 Status ComponentBase::doStep(double currentTime, double stepSize) noexcept {
