@@ -1,7 +1,10 @@
 #include "mechsim/humanoid/zyz.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
+
+#include "mechsim/core/rotations.hpp"
 
 namespace mechsim::humanoid {
 
@@ -20,6 +23,21 @@ ZyzAngles matrixToZyzInterface(const Eigen::Matrix3d& R, double tol) {
 std::string zyzWarning(const std::string& what, const ZyzAngles& z) {
   std::ostringstream os;
   os << what << ": ZYZ degenerate at theta = " << z.angles[1] << " rad (psi set to 0, phi carries the yaw)";
+  return os.str();
+}
+
+ZyzRates angularVelocityToZyzInterface(const Eigen::Vector3d& angles, const Eigen::Vector3d& omega, double tol) {
+  ZyzRates r;
+  r.singular = std::abs(std::sin(angles[1])) < tol;
+  if (r.singular) r.rates.setConstant(std::numeric_limits<double>::quiet_NaN());
+  else r.rates = core::angularVelocityToZyzRates(angles, omega, tol);
+  return r;
+}
+
+std::string zyzRatesWarning(const std::string& what, double theta, double tol) {
+  std::ostringstream os;
+  os << "ZYZ rates singular at theta_c = " << theta << " rad (|sin theta_c| < zyz.singular_tol = " << tol << "): " << what
+     << ".phi.dot, " << what << ".theta.dot, " << what << ".psi.dot are NaN";
   return os.str();
 }
 

@@ -78,6 +78,12 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
             "|J nu0|: the weld and lock velocity violation of init.* removed at t0 (kinetic-metric projection)", init);
   addOutput("init.position_projection", &initPositionProjection_, "rad",
             "max |dq| of init.* to satisfy the toe locks (the weld is taken where the stance foot starts)", init);
+  // Declared last so that the value references above stay those of earlier versions.
+  static const char* angleNames[] = {"phi", "theta", "psi"};
+  for (std::size_t i = 0; i < 3; ++i)
+    addOutput(std::string("pelvis.") + angleNames[i] + ".dot", &zyzRates_[i], "rad/s",
+              std::string("pelvis ZYZ rate d") + angleNames[i] + "/dt = (E^-1 omega); NaN where |sin theta| < zyz.singular_tol",
+              init);
 }
 
 void PlantComponent::onEnterInitialization(double, double startTime, double) {
@@ -111,16 +117,19 @@ void PlantComponent::onExitInitialization() {
   fd_->initialize(t0_, q, v, torques());
   initVelocityProjection_ = fd_->initialProjection().impactVelocity;
   initPositionProjection_ = fd_->initialPositionCorrection();
-  updateStateOutputs();
+  if (const std::string w = updateStateOutputs(); !w.empty()) warn(w);
 }
 
 void PlantComponent::step(double t, double h) {
   fd_->setInput(torques());
   fd_->advanceTo(t + h);
-  updateStateOutputs();
+  // Warn when the pelvis enters the ZYZ singularity, not on every step it stays there (the
+  // thesis's upright pelvis stays there the whole walk).
+  const bool wasSingular = zyzSingular_;
+  if (const std::string w = updateStateOutputs(); !w.empty() && !wasSingular) warn(w);
 }
 
-void PlantComponent::updateStateOutputs() {
+std::string PlantComponent::updateStateOutputs() {
   const Eigen::VectorXd q = fd_->q(), v = fd_->v();
   humanoid::FrameMotion c;
   c.Q = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
@@ -128,8 +137,14 @@ void PlantComponent::updateStateOutputs() {
   c.omega = v.head<3>();
   c.velocity = v.segment<3>(3);
   fromMotion(c, pelvis_);
-  const Eigen::Vector3d zyz = humanoid::matrixToZyzInterface(c.Q, model_->parameters().zyzSingularTol).angles;
-  for (int i = 0; i < 3; ++i) zyz_[static_cast<std::size_t>(i)] = zyz[i];
+  const double tol = model_->parameters().zyzSingularTol;
+  const humanoid::ZyzAngles zyz = humanoid::matrixToZyzInterface(c.Q, tol);
+  const humanoid::ZyzRates rates = humanoid::angularVelocityToZyzInterface(zyz.angles, c.omega, tol);
+  for (std::size_t i = 0; i < 3; ++i) {
+    zyz_[i] = zyz.angles[static_cast<int>(i)];
+    zyzRates_[i] = rates.rates[static_cast<int>(i)];
+  }
+  zyzSingular_ = rates.singular;
   for (int j = 0; j < humanoid::kJoints; ++j) {
     joints_.q[static_cast<std::size_t>(j)] = q[7 + j];
     joints_.v[static_cast<std::size_t>(j)] = v[6 + j];
@@ -141,6 +156,10 @@ void PlantComponent::updateStateOutputs() {
   normError_ = q.head<4>().norm() - 1.0;
   energy_ = fd_->energy();
   impact_ = fd_->impacts().empty() ? 0.0 : fd_->impacts().back().impactVelocity;
+  // θ ∈ [0, π]: the angles are degenerate exactly where the rates are singular.
+  if (!rates.singular) return {};
+  return humanoid::zyzWarning("pelvis", zyz) + "; " + humanoid::zyzRatesWarning("pelvis", zyz.angles[1], tol) +
+         " (quaternion and omega outputs stay valid)";
 }
 
 void PlantComponent::evaluateOutputs() {

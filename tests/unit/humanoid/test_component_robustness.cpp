@@ -63,6 +63,8 @@ void wire(Component& from, Component& to, const std::string& prefix = "", bool m
   }
 }
 
+bool isZyzRate(const std::string& name) { return name == "pelvis.phi.dot" || name == "pelvis.theta.dot" || name == "pelvis.psi.dot"; }
+
 // Gait, IK and inverse dynamics at t (from t0 = t), and a plant started there from their state
 // with their torques, unless `plantParameters` refuse.
 struct Rig {
@@ -83,6 +85,11 @@ struct Rig {
     wire(gait, plant, "init.");
     wire(ik, plant, "init.");
     wire(id, plant, "", idStatus == Status::warning);
+  }
+  // The gait's pelvis is upright, θ_c = 0: the plant starts at the ZYZ singularity and warns (spec §7).
+  void exitPlant() {
+    ASSERT_EQ(plant.exitInitialization(), Status::warning) << plant.lastMessage();
+    EXPECT_NE(plant.lastMessage().find("ZYZ rates singular at theta_c = 0"), std::string::npos) << plant.lastMessage();
   }
 };
 
@@ -159,7 +166,7 @@ TEST(HumanoidRobustness, ZmpWithoutNormalForceIsFlaggedUndefinedAndFinite) {
     ASSERT_EQ(set(rig.plant, j + ".tau", 0.0), Status::ok);
   }
   ASSERT_EQ(set(rig.plant, "init.pelvis.vx", 0.0), Status::ok);
-  ASSERT_EQ(rig.plant.exitInitialization(), Status::ok) << rig.plant.lastMessage();
+  rig.exitPlant();
   ASSERT_EQ(rig.plant.doStep(0.0, 1e-3), Status::ok) << rig.plant.lastMessage();
   const double Sx = get(rig.ik, "left.sole.x"), Sy = get(rig.ik, "left.sole.y");  // left stance at t = 0
   for (Component* c : {static_cast<Component*>(&rig.id), static_cast<Component*>(&rig.plant)}) {
@@ -178,7 +185,13 @@ TEST(HumanoidRobustness, ZmpWithoutNormalForceIsFlaggedUndefinedAndFinite) {
     // without forces: 1e-9 m).
     EXPECT_NEAR(value("zmp.x"), Sx, 1e-9) << kind;
     EXPECT_NEAR(value("zmp.y"), Sy, 1e-9) << kind;
-    for (double x : read(*c)) EXPECT_TRUE(std::isfinite(x)) << kind;
+    // Every output finite, but the plant's ZYZ rates: NaN at θ_c = 0 (spec §7).
+    const auto refs = outputs(*c);
+    const auto values = read(*c);
+    for (std::size_t i = 0; i < refs.size(); ++i) {
+      const std::string& name = c->info().variables[refs[i]].name;
+      EXPECT_EQ(std::isfinite(values[i]), !(c == &rig.plant && isZyzRate(name))) << kind << " " << name;
+    }
   }
 }
 
@@ -189,7 +202,7 @@ TEST(HumanoidRobustness, PlantProjectsAnInconsistentInitialStateOntoTheConstrain
   for (const auto& j : jointNames())
     ASSERT_EQ(set(rig.plant, "init." + j + ".dot", get(rig.ik, j + ".dot") + 1e-3), Status::ok);
   ASSERT_EQ(set(rig.plant, "init.left.toe", 1e-3), Status::ok);
-  ASSERT_EQ(rig.plant.exitInitialization(), Status::ok) << rig.plant.lastMessage();
+  rig.exitPlant();
   EXPECT_NEAR(get(rig.plant, "init.position_projection"), 1e-3, 1e-15);  // the toe set back to its lock
   EXPECT_GT(get(rig.plant, "init.velocity_projection"), 1e-3);           // |J ν0| removed
   EXPECT_EQ(get(rig.plant, "left.toe"), 0.0);
@@ -204,7 +217,7 @@ TEST(HumanoidRobustness, PlantWeldForceAtStartAnswersTheTorquesApplied) {
   Rig rig;
   ASSERT_EQ(set(rig.id, "id.base_acceleration", 1), Status::ok);
   rig.start(0.2);
-  ASSERT_EQ(rig.plant.exitInitialization(), Status::ok) << rig.plant.lastMessage();
+  rig.exitPlant();
   wire(rig.id, rig.plant);
   const double fz = get(rig.id, "left.ground.fz");
   EXPECT_GT(fz, 500.0);  // ~ M g = 589 N
@@ -217,7 +230,7 @@ TEST(HumanoidRobustness, PlantSaveRestoreAcrossASupportExchangeIsBitIdentical) {
   // V39: saved at 0.47 s, stepped across the exchange at 0.5 s to 0.55 s, restored, stepped again.
   Rig rig;
   rig.start(0.45);
-  ASSERT_EQ(rig.plant.exitInitialization(), Status::ok) << rig.plant.lastMessage();
+  rig.exitPlant();
   const double h = 0.01;
   auto stepTo = [&](int from, int to, std::vector<std::vector<double>>* rows) {
     for (int k = from; k < to; ++k) {

@@ -1,11 +1,14 @@
 // V35: variable names, units, causality and value references follow spec §5 and §12. The names
 // are written out here from the §5 table (not taken from the code), so a renamed or reordered joint
-// fails. ZYZ at θ_c = 0 (spec §7): the degenerate branch ψ = 0 with a warning naming the convention.
+// fails. ZYZ at θ_c = 0 (spec §7): the degenerate branch ψ = 0 with a warning naming the convention,
+// and the plant's ZYZ rates NaN with a warning; away from it they are E⁻¹ω.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include "component_driver.hpp"
+#include "mechsim/core/rotations.hpp"
 #include "mechsim/humanoid_plugin/humanoid_mechanism.hpp"
 #include "mechsim/humanoid_plugin/ik_component.hpp"
 #include "mechsim/humanoid_plugin/inverse_dynamics_component.hpp"
@@ -76,7 +79,8 @@ TEST(HumanoidInterface, JointVariablesFollowTheSpecTable) {
       {"pelvis.qw", "1"},     {"pelvis.qx", "1"},     {"pelvis.qy", "1"},     {"pelvis.qz", "1"},
       {"pelvis.x", "m"},      {"pelvis.y", "m"},      {"pelvis.z", "m"},      {"pelvis.wx", "rad/s"},
       {"pelvis.wy", "rad/s"}, {"pelvis.wz", "rad/s"}, {"pelvis.vx", "m/s"},   {"pelvis.vy", "m/s"},
-      {"pelvis.vz", "m/s"},   {"pelvis.phi", "rad"},  {"pelvis.theta", "rad"}, {"pelvis.psi", "rad"}};
+      {"pelvis.vz", "m/s"},   {"pelvis.phi", "rad"},  {"pelvis.theta", "rad"}, {"pelvis.psi", "rad"},
+      {"pelvis.phi.dot", "rad/s"}, {"pelvis.theta.dot", "rad/s"}, {"pelvis.psi.dot", "rad/s"}};
   for (const auto& [name, unit] : pelvis) {
     const auto it = vars.find(name);
     ASSERT_NE(it, vars.end()) << name;
@@ -84,8 +88,14 @@ TEST(HumanoidInterface, JointVariablesFollowTheSpecTable) {
     EXPECT_EQ(it->second.unit, unit) << name;
   }
   // No feedthrough (§12): the state outputs depend on no input of the step.
-  for (const char* n : {"pelvis.qw", "pelvis.theta", "left.knee", "left.knee.dot"})
+  for (const char* n : {"pelvis.qw", "pelvis.theta", "left.knee", "left.knee.dot", "pelvis.theta.dot"})
     for (ValueRef r : vars.at(n).dependsOn) EXPECT_NE(vars.at("left.knee.tau").valueRef, r) << n;
+  // The ZYZ rates came after the rest: they are the last three value references, in φ, θ, ψ order,
+  // so every earlier value reference is unchanged (§5: they never change between versions).
+  const auto count = static_cast<ValueRef>(plant.info().variables.size());
+  EXPECT_EQ(vars.at("pelvis.phi.dot").valueRef, count - 3);
+  EXPECT_EQ(vars.at("pelvis.theta.dot").valueRef, count - 2);
+  EXPECT_EQ(vars.at("pelvis.psi.dot").valueRef, count - 1);
 }
 
 TEST(HumanoidInterface, MechanismCoordinatesFollowTheSpecOrder) {
@@ -124,6 +134,67 @@ TEST(HumanoidInterface, ZyzAtThetaZeroIsTheDegenerateBranchWithAWarning) {
   ASSERT_EQ(x.position.size(), 26);
   EXPECT_EQ(x.position[4], 0.0);  // θ_c
   EXPECT_EQ(x.position[5], 0.0);  // ψ_c = 0 on the degenerate branch, φ_c carries the yaw
+}
+
+// The plant in flight (no weld, so any pelvis attitude is a consistent start) from init.pelvis with
+// quaternion `q` and angular velocity `omega`, all joints at zero.
+void startPlantInFlight(PlantComponent& plant, const Eigen::Quaterniond& q, const Eigen::Vector3d& omega) {
+  ASSERT_EQ(test::set(plant, "contact.mode", 1), Status::ok);
+  ASSERT_EQ(plant.enterInitialization(1e-8, 0.0, 1.0), Status::ok) << plant.lastMessage();
+  const double pose[] = {q.w(), q.x(), q.y(), q.z(), 0.0, 0.0, 1.0};
+  const char* poseNames[] = {"qw", "qx", "qy", "qz", "x", "y", "z"};
+  for (int i = 0; i < 7; ++i) ASSERT_EQ(test::set(plant, std::string("init.pelvis.") + poseNames[i], pose[i]), Status::ok);
+  const char* omegaNames[] = {"wx", "wy", "wz"};
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(test::set(plant, std::string("init.pelvis.") + omegaNames[i], omega[i]), Status::ok);
+}
+
+Eigen::Vector3d plantVector(PlantComponent& plant, const std::string& a, const std::string& b, const std::string& c) {
+  return {test::get(plant, a), test::get(plant, b), test::get(plant, c)};
+}
+
+TEST(HumanoidInterface, PlantZyzRatesAreNanWithAWarningAtThetaZero) {
+  // The thesis's nominal pose, upright pelvis (θ_c = 0), turning about the vertical only.
+  PlantComponent plant;
+  startPlantInFlight(plant, Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, 0.2));
+  ASSERT_EQ(plant.exitInitialization(), Status::warning) << plant.lastMessage();
+  const std::string m = plant.lastMessage();
+  for (const char* part : {"humanoid.plant", "pelvis", "ZYZ degenerate at theta = 0", "ZYZ rates singular at theta_c = 0",
+                           "zyz.singular_tol", "pelvis.phi.dot", "NaN"})
+    EXPECT_NE(m.find(part), std::string::npos) << "'" << part << "' missing in: " << m;
+  for (const char* n : {"pelvis.phi.dot", "pelvis.theta.dot", "pelvis.psi.dot"}) EXPECT_TRUE(std::isnan(test::get(plant, n))) << n;
+  EXPECT_EQ(test::get(plant, "pelvis.psi"), 0.0);  // the degenerate branch
+  // Quaternion and ω stay valid: exactly the initial state (nothing projected in flight at rest).
+  EXPECT_EQ(test::get(plant, "pelvis.qw"), 1.0);
+  EXPECT_EQ(test::get(plant, "pelvis.wz"), 0.2);
+  // Spinning about the vertical keeps θ_c = 0 (up to round-off, far below zyz.singular_tol): the
+  // plant stays singular and does not repeat the warning on every step.
+  for (int k = 0; k < 5; ++k) {
+    ASSERT_EQ(plant.doStep(k * 1e-3, 1e-3), Status::ok) << plant.lastMessage();
+    EXPECT_TRUE(std::isnan(test::get(plant, "pelvis.theta.dot"))) << k;
+  }
+}
+
+TEST(HumanoidInterface, PlantZyzRatesAwayFromTheSingularityAreTheInverseOfE) {
+  // A tilted pelvis (θ_c = 0.7, |sin θ_c| = 0.64 >> zyz.singular_tol) with a general ω. The reference
+  // solves E(φ, θ) ż = ω with Eigen's LU on core::zyzRateMatrix, independent of the closed-form E⁻¹
+  // the plant uses. Tolerance 1e-12 rad/s: cond(E) ~ 1/sin θ_c ~ 2 and |ω| < 1, so the two
+  // solutions differ by a few 1e-16.
+  PlantComponent plant;
+  const Eigen::Vector3d zyz(0.4, 0.7, -0.3);
+  startPlantInFlight(plant, core::zyzToQuaternion(zyz), Eigen::Vector3d(0.3, -0.2, 0.5));
+  ASSERT_EQ(plant.exitInitialization(), Status::ok) << plant.lastMessage();
+  auto check = [&](const std::string& when) {
+    const Eigen::Vector3d angles = plantVector(plant, "pelvis.phi", "pelvis.theta", "pelvis.psi");
+    const Eigen::Vector3d omega = plantVector(plant, "pelvis.wx", "pelvis.wy", "pelvis.wz");
+    const Eigen::Vector3d rates = plantVector(plant, "pelvis.phi.dot", "pelvis.theta.dot", "pelvis.psi.dot");
+    const Eigen::Vector3d expected = core::zyzRateMatrix(angles).partialPivLu().solve(omega);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(rates[i], expected[i], 1e-12) << when << " component " << i;
+    return angles;
+  };
+  // At t0 the outputs are the initial state itself (same tolerance: quaternion -> matrix -> ZYZ).
+  EXPECT_LT((check("t0") - zyz).norm(), 1e-12);
+  for (int k = 0; k < 20; ++k) ASSERT_EQ(plant.doStep(k * 1e-3, 1e-3), Status::ok) << plant.lastMessage();
+  check("t = 0.02 s");
 }
 
 }  // namespace

@@ -5,11 +5,15 @@
 // so that the master sets them first) and projected onto the constraints (init.*_projection say by
 // how much). Each doStep re-initialises IDA from consistent values under the new torques and
 // integrates to t + h, switching the support at the step boundaries.
-// Outputs of the state: pelvis frame and ZYZ, joints and rates, stance flags, constraint residual,
-// |quat| − 1, energy, last impact velocity. Outputs of the state and the torques (feedthrough: the
+// Outputs of the state: pelvis frame, ZYZ angles and rates, joints and rates, stance flags,
+// constraint residual, |quat| − 1, energy, last impact velocity. At the ZYZ singularity
+// (|sin θ_c| < zyz.singular_tol, spec §7; the thesis's upright pelvis) ψ = 0, the ZYZ rates are NaN
+// and the status is a warning naming the pelvis: at exitInitialization, and at each step that
+// enters the singularity (not again while the pelvis stays there). Outputs of the state and the torques (feedthrough: the
 // weld force is algebraic): the stance ground wrench about S, the ZMP (zmp.defined = 0 without a
 // normal force) and the weld flags.
 #include <memory>
+#include <string>
 
 #include "mechsim/humanoid/forward_dynamics.hpp"
 #include "mechsim/humanoid_plugin/humanoid_component.hpp"
@@ -31,7 +35,8 @@ class PlantComponent final : public HumanoidComponent {
   std::vector<double> saveInternalState() const override;
   void restoreInternalState(const std::vector<double>& values) override;
   void evaluateOutputs() override;  // the weld wrench, ZMP and flags under the current torques
-  void updateStateOutputs();         // after each change of the state
+  // After each change of the state; returns the ZYZ singularity warning ("" away from it).
+  std::string updateStateOutputs();
   Eigen::VectorXd torques() const;
 
   double rtol_ = 1e-8, atol_ = 1e-10, contactMode_ = 0, stepTime_ = 0.5, firstStance_ = 0;
@@ -39,7 +44,8 @@ class PlantComponent final : public HumanoidComponent {
   FrameVariables initPelvis_;
   JointVariables init_;
   FrameVariables pelvis_;
-  std::array<double, 3> zyz_{};
+  std::array<double, 3> zyz_{}, zyzRates_{};
+  bool zyzSingular_ = false;  // of the current state (restoreState recomputes it)
   JointVariables joints_;
   std::array<double, 6> wrench_{};
   std::array<double, 3> zmp_{};
