@@ -89,6 +89,14 @@ void fromMotion(const humanoid::FrameMotion& m, FrameVariables& f) {
   f.twistRate = {m.alpha.x(), m.alpha.y(), m.alpha.z(), m.acceleration.x(), m.acceleration.y(), m.acceleration.z()};
 }
 
+void ContactMonitors::set(const Eigen::Vector3d& zmpPoint, bool normal, bool inside, bool friction) {
+  for (int i = 0; i < 3; ++i) zmp[static_cast<std::size_t>(i)] = zmpPoint[i];
+  normalPositive = normal;
+  copInsideSole = inside;
+  withinFriction = friction;
+  holds = normal && inside && friction;
+}
+
 void HumanoidComponent::declareModelParameters() {
   addParameter("parameter_set", &parameterSet_, "1", "0 = default (physical mode), 1 = thesis (thesis mode)");
   const HumanoidParameters defaults = HumanoidParameters::defaults();
@@ -140,6 +148,19 @@ std::vector<ValueRef> HumanoidComponent::declareFrame(const std::string& prefix,
   all.insert(all.end(), twist.begin(), twist.end());
   all.insert(all.end(), rate.begin(), rate.end());
   return all;
+}
+
+void HumanoidComponent::declareContactMonitors(ContactMonitors& m, const std::string& zmpDescription,
+                                               const std::string& normalDescription,
+                                               const std::vector<ValueRef>& dependsOn) {
+  addPort("zmp", Causality::output,
+          {addOutput("zmp.x", &m.zmp[0], "m", zmpDescription, dependsOn),
+           addOutput("zmp.y", &m.zmp[1], "m", zmpDescription, dependsOn),
+           addOutput("zmp.z", &m.zmp[2], "m", zmpDescription, dependsOn)});
+  addOutput("weld.normal_positive", &m.normalPositive, "1", normalDescription, dependsOn);
+  addOutput("weld.cop_inside_sole", &m.copInsideSole, "1", "1 if the ZMP lies inside the sole rectangle", dependsOn);
+  addOutput("weld.within_friction", &m.withinFriction, "1", "1 if |f_t| <= contact.friction f_n", dependsOn);
+  addOutput("weld.holds", &m.holds, "1", "1 if all three hold: the weld would hold in reality", dependsOn);
 }
 
 }  // namespace mechsim::humanoid_plugin

@@ -45,14 +45,8 @@ InverseDynamicsComponent::InverseDynamicsComponent()
                             "physical-mode ground wrench on the foot (moment about the sole point S; force; world)", in));
     addPort(std::string(s ? "right" : "left") + ".ground", Causality::output, w);
   }
-  addPort("zmp", Causality::output,
-          {addOutput("zmp.x", &zmp_[0], "m", "ZMP = centre of pressure of the stance foot (world)", in),
-           addOutput("zmp.y", &zmp_[1], "m", "ZMP = centre of pressure of the stance foot (world)", in),
-           addOutput("zmp.z", &zmp_[2], "m", "ZMP = centre of pressure of the stance foot (world)", in)});
-  addOutput("weld.normal_positive", &normalPositive_, "1", "1 if the stance normal force is > 0", in);
-  addOutput("weld.cop_inside_sole", &copInside_, "1", "1 if the ZMP lies inside the sole rectangle", in);
-  addOutput("weld.within_friction", &withinFriction_, "1", "1 if |f_t| <= contact.friction f_n", in);
-  addOutput("weld.holds", &holds_, "1", "1 if all three hold: the weld would hold in reality", in);
+  declareContactMonitors(monitors_, "ZMP = centre of pressure of the stance foot (world)",
+                         "1 if the stance normal force is > 0", in);
   addOutput("zmp.defined", &zmpDefined_, "1",
             "1 if a ZMP exists (some stance foot has a normal force > contact.min_normal_force); 0: zmp.* is the "
             "mean stance sole point S (the pelvis point c on the ground without a stance foot), not a ZMP",
@@ -131,11 +125,7 @@ void InverseDynamicsComponent::evaluateOutputs() {
   if (zmpDefined_) zmp /= f.z();
   else if (active > 0) zmp = soles / active;
   else zmp << q_.segment<2>(4), 0.0;
-  for (int i = 0; i < 3; ++i) zmp_[static_cast<std::size_t>(i)] = zmp[i];
-  normalPositive_ = normal;
-  copInside_ = inside;
-  withinFriction_ = friction;
-  holds_ = normal && inside && friction;
+  monitors_.set(zmp, normal, inside, friction);
 }
 
 }  // namespace mechsim::humanoid_plugin

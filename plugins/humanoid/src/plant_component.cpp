@@ -55,14 +55,8 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
                           i < 3 ? "N.m" : "N", "weld wrench on the stance foot under the current torques (moment about S; force; world)",
                           contact));
   addPort("ground", Causality::output, w);
-  addPort("zmp", Causality::output,
-          {addOutput("zmp.x", &zmp_[0], "m", "ZMP = centre of pressure of the stance foot (world); see zmp.defined", contact),
-           addOutput("zmp.y", &zmp_[1], "m", "ZMP = centre of pressure of the stance foot (world); see zmp.defined", contact),
-           addOutput("zmp.z", &zmp_[2], "m", "ZMP = centre of pressure of the stance foot (world); see zmp.defined", contact)});
-  addOutput("weld.normal_positive", &normalPositive_, "1", "1 if the stance normal force is > contact.min_normal_force", contact);
-  addOutput("weld.cop_inside_sole", &copInside_, "1", "1 if the ZMP lies inside the sole rectangle", contact);
-  addOutput("weld.within_friction", &withinFriction_, "1", "1 if |f_t| <= contact.friction f_n", contact);
-  addOutput("weld.holds", &holds_, "1", "1 if all three hold: the weld would hold in reality", contact);
+  declareContactMonitors(monitors_, "ZMP = centre of pressure of the stance foot (world); see zmp.defined",
+                         "1 if the stance normal force is > contact.min_normal_force", contact);
   addPort("stance", Causality::output,
           {addOutput("left.stance", &stance_[0], "1", "1 while the left foot is welded", init),
            addOutput("right.stance", &stance_[1], "1", "1 while the right foot is welded", init)});
@@ -180,13 +174,9 @@ void PlantComponent::evaluateOutputs() {
   for (int i = 0; i < 3; ++i) {
     wrench_[static_cast<std::size_t>(i)] = w.moment[i];
     wrench_[static_cast<std::size_t>(3 + i)] = w.force[i];
-    zmp_[static_cast<std::size_t>(i)] = w.cop[i];
   }
   zmpDefined_ = w.copDefined;
-  normalPositive_ = w.normalPositive;
-  copInside_ = w.copInsideSole;
-  withinFriction_ = w.withinFriction;
-  holds_ = w.holds();
+  monitors_.set(w.cop, w.normalPositive, w.copInsideSole, w.withinFriction);
 }
 
 std::vector<double> PlantComponent::saveInternalState() const { return fd_->saveState(); }

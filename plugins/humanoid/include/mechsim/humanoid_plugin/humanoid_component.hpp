@@ -22,6 +22,15 @@ struct FrameVariables {
   std::array<double, 6> twist{}, twistRate{};
 };
 
+// The balance monitors of the inverse dynamics and the plant: the ZMP (world) and the weld flags
+// (1 = holds, 0 = would not hold in reality).
+struct ContactMonitors {
+  std::array<double, 3> zmp{};
+  double normalPositive = 1, copInsideSole = 1, withinFriction = 1, holds = 1;
+  // The ZMP and the three flags; holds = all three.
+  void set(const Eigen::Vector3d& zmpPoint, bool normal, bool inside, bool friction);
+};
+
 // FrameVariables ↔ FrameMotion. The quaternion is normalised; one of norm below 1e-6 is refused
 // naming `what`.
 humanoid::FrameMotion toMotion(const FrameVariables& frame, const std::string& what);
@@ -43,6 +52,11 @@ class HumanoidComponent : public sdk::ComponentBase {
   std::vector<ValueRef> declareFrame(const std::string& prefix, const std::string& port, Causality causality,
                                      FrameVariables& frame, const std::string& what,
                                      const std::vector<ValueRef>& dependsOn = {}, bool withAcceleration = true);
+  // Declares port `zmp` (`zmp.x`, `.y`, `.z`) and `weld.normal_positive`, `weld.cop_inside_sole`,
+  // `weld.within_friction`, `weld.holds`, in that order, as outputs depending on `dependsOn`. The
+  // descriptions of the ZMP and of the normal-force flag are the caller's (whose ZMP, which threshold).
+  void declareContactMonitors(ContactMonitors& monitors, const std::string& zmpDescription,
+                              const std::string& normalDescription, const std::vector<ValueRef>& dependsOn);
 
  private:
   struct ModelKey {

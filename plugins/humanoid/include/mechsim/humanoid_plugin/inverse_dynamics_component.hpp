@@ -33,8 +33,8 @@ class InverseDynamicsComponent final : public HumanoidComponent {
   std::array<double, humanoid::kJoints> tau_{};
   std::array<double, 6> baseResidual_{};
   std::array<double, 12> wrench_{};  // per foot: n_S (3), f (3)
-  std::array<double, 3> zmp_{};
-  double normalPositive_ = 1, copInside_ = 1, withinFriction_ = 1, holds_ = 1, zmpDefined_ = 1;
+  ContactMonitors monitors_;
+  double zmpDefined_ = 1;
 
   std::unique_ptr<humanoid::HumanoidModel> model_, physicalModel_;
   std::unique_ptr<humanoid::HumanoidInverseDynamics> id_, physicalId_;  // physicalId_: thesis mode only

@@ -48,8 +48,7 @@ class PlantComponent final : public HumanoidComponent {
   bool zyzSingular_ = false;  // of the current state (restoreState recomputes it)
   JointVariables joints_;
   std::array<double, 6> wrench_{};
-  std::array<double, 3> zmp_{};
-  double normalPositive_ = 1, copInside_ = 1, withinFriction_ = 1, holds_ = 1;
+  ContactMonitors monitors_;
   double stance_[2] = {0, 0};
   double residual_ = 0, normError_ = 0, energy_ = 0, impact_ = 0, zmpDefined_ = 1;
   double initVelocityProjection_ = 0, initPositionProjection_ = 0;
