@@ -2,3 +2,5 @@
 add_library(mechsim_test_support INTERFACE)
 target_include_directories(mechsim_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mechsim_test_support INTERFACE Eigen3::Eigen)
+# 1 in the sanitizer build, where long simulations run a shortened horizon (horizon.hpp).
+target_compile_definitions(mechsim_test_support INTERFACE MECHSIM_TEST_SANITIZED=$<BOOL:${MECHSIM_SANITIZE}>)
