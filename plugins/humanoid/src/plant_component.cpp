@@ -111,7 +111,8 @@ void PlantComponent::onExitInitialization() {
   fd_->initialize(t0_, q, v, torques());
   initVelocityProjection_ = fd_->initialProjection().impactVelocity;
   initPositionProjection_ = fd_->initialPositionCorrection();
-  if (const std::string w = updateStateOutputs(); !w.empty()) warn(w);
+  updateStateOutputs();
+  if (zyzSingular_) warn(zyzSingularWarning());
 }
 
 void PlantComponent::step(double t, double h) {
@@ -120,10 +121,11 @@ void PlantComponent::step(double t, double h) {
   // Warn when the pelvis enters the ZYZ singularity, not on every step it stays there (the
   // thesis's upright pelvis stays there the whole walk).
   const bool wasSingular = zyzSingular_;
-  if (const std::string w = updateStateOutputs(); !w.empty() && !wasSingular) warn(w);
+  updateStateOutputs();
+  if (zyzSingular_ && !wasSingular) warn(zyzSingularWarning());
 }
 
-std::string PlantComponent::updateStateOutputs() {
+void PlantComponent::updateStateOutputs() {
   const Eigen::VectorXd q = fd_->q(), v = fd_->v();
   humanoid::FrameMotion c;
   c.Q = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
@@ -150,9 +152,15 @@ std::string PlantComponent::updateStateOutputs() {
   normError_ = q.head<4>().norm() - 1.0;
   energy_ = fd_->energy();
   impact_ = fd_->impacts().empty() ? 0.0 : fd_->impacts().back().impactVelocity;
-  // θ ∈ [0, π]: the angles are degenerate exactly where the rates are singular.
-  if (!rates.singular) return {};
-  return humanoid::zyzWarning("pelvis", zyz) + "; " + humanoid::zyzRatesWarning("pelvis", zyz.angles[1], tol) +
+}
+
+std::string PlantComponent::zyzSingularWarning() const {
+  // θ ∈ [0, π]: the angles are on their degenerate branch exactly where the rates are singular.
+  humanoid::ZyzAngles z;
+  z.angles << zyz_[0], zyz_[1], zyz_[2];
+  z.degenerate = true;
+  return humanoid::zyzWarning("pelvis", z) + "; " +
+         humanoid::zyzRatesWarning("pelvis", zyz_[1], model_->parameters().zyzSingularTol) +
          " (quaternion and omega outputs stay valid)";
 }
 

@@ -35,8 +35,8 @@ class PlantComponent final : public HumanoidComponent {
   std::vector<double> saveInternalState() const override;
   void restoreInternalState(const std::vector<double>& values) override;
   void evaluateOutputs() override;  // the weld wrench, ZMP and flags under the current torques
-  // After each change of the state; returns the ZYZ singularity warning ("" away from it).
-  std::string updateStateOutputs();
+  void updateStateOutputs();  // after each change of the state
+  std::string zyzSingularWarning() const;  // the pelvis at the ZYZ singularity (spec §7)
   Eigen::VectorXd torques() const;
 
   double rtol_ = 1e-8, atol_ = 1e-10, contactMode_ = 0, stepTime_ = 0.5, firstStance_ = 0;
