@@ -12,8 +12,10 @@ cmake --build "$root/build" -j"$jobs"
 ctest --test-dir "$root/build" -j"$jobs" --output-on-failure --timeout 900
 
 echo "== ASan + UBSan build and tests" >&2
+# -O1 -g1: what the sanitizers' documentation recommends (usable speed, file:line in reports), and
+# it compiles much faster than -O2 -g. Long simulations run shortened there (tests/support horizon.hpp).
 cmake -S "$root" -B "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMECHSIM_WERROR=ON \
-  -DMECHSIM_SANITIZE=ON -DMECHSIM_BUILD_BENCHMARKS=OFF
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DMECHSIM_SANITIZE=ON -DMECHSIM_BUILD_BENCHMARKS=OFF
 cmake --build "$root/build-sanitize" -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build-sanitize" -j"$jobs" --output-on-failure --timeout 1800

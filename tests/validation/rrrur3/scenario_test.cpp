@@ -10,6 +10,7 @@
 #include "mechsim/host/master.hpp"
 #include "mechsim/host/plugin_loader.hpp"
 #include "mechsim/host/scenario.hpp"
+#include "mechsim/test/horizon.hpp"
 
 namespace {
 
@@ -40,18 +41,20 @@ class Rows final : public mechsim::host::ResultSink {
   std::vector<std::vector<double>> rows_;
 };
 
-Rows run(const char* scenario) {
+// Runs a scenario file, its stop time cut to `stop` s under the sanitizers (test/horizon.hpp).
+Rows run(const char* scenario, double sanitizedStop) {
   static const mechsim::host::PluginRegistry plugins({fs::path(MECHSIM_BUILD_PLUGIN_DIR)});
-  mechsim::host::Diagram d =
-      mechsim::host::Diagram::build(mechsim::host::loadScenario(fs::path(MECHSIM_SOURCE_DIR) / "scenarios" / scenario), plugins);
+  mechsim::host::Scenario s = mechsim::host::loadScenario(fs::path(MECHSIM_SOURCE_DIR) / "scenarios" / scenario);
+  s.experiment.stop = mechsim::test::simulatedHorizon(s.experiment.stop, sanitizedStop);
+  mechsim::host::Diagram d = mechsim::host::Diagram::build(s, plugins);
   Rows rows;
   mechsim::host::runDiagram(d, rows);
   return rows;
 }
 
 TEST(Rrrur3Scenarios, TrocarTrackingStaysWithinTheIssueBounds) {
-  const Rows r = run("rrrur3_trocar.yaml");
-  ASSERT_EQ(r.rows().size(), 5001u);  // 5 s at 1 ms, plus t = 0
+  const Rows r = run("rrrur3_trocar.yaml", 0.5);
+  ASSERT_EQ(r.rows().size(), mechsim::test::kSanitizedBuild ? 501u : 5001u);  // 5 s at 1 ms, plus t = 0
   // Issue bounds: 1e-4 m and 1e-3 rad (measured about 2e-5 m and 2e-4 rad: the 1 ms torque hold).
   EXPECT_LT(r.maxAbs("id.tracking_error.position"), 1e-4);
   EXPECT_LT(r.maxAbs("id.tracking_error.orientation"), 1e-3);
@@ -59,8 +62,8 @@ TEST(Rrrur3Scenarios, TrocarTrackingStaysWithinTheIssueBounds) {
 }
 
 TEST(Rrrur3Scenarios, StaticHoldAgreesWithStatics) {
-  const Rows r = run("rrrur3_static_hold.yaml");
-  ASSERT_EQ(r.rows().size(), 2001u);
+  const Rows r = run("rrrur3_static_hold.yaml", 0.5);
+  ASSERT_EQ(r.rows().size(), mechsim::test::kSanitizedBuild ? 501u : 2001u);
   EXPECT_LT(r.maxAbs("id.tracking_error.position"), 1e-8);  // issue: within 1e-8 m over 2 s
   // PD correction torque − feedforward (= statics) below 1e-6 of the static torque, per actuator.
   const auto tau = r.columns("id.chain"), ff = r.columns("id.feedforward.");

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "mechsim/core/rotations.hpp"
+#include "mechsim/test/horizon.hpp"
 
 namespace {
 
@@ -78,8 +79,9 @@ Csv runScenario(int threads, const std::string& stop = "") {
 }
 
 TEST(Rus6Scenario, TrackingStaysWithinTheIssueBounds) {
-  const Csv two = runScenario(2);
-  ASSERT_EQ(two.rows.size(), 10001u);  // 0 … 10 s at 1 ms
+  // The whole 10 s, or 1 s under the sanitizers (test/horizon.hpp).
+  const Csv two = mechsim::test::kSanitizedBuild ? runScenario(2, "1") : runScenario(2);
+  ASSERT_EQ(two.rows.size(), mechsim::test::kSanitizedBuild ? 1001u : 10001u);  // at 1 ms
   // The scenario's tracking.pose_error outputs (the errors `mechsim plot` draws) ...
   double position = 0, orientation = 0;
   for (double e : two("error.position_error.norm")) position = std::max(position, e);
@@ -110,8 +112,8 @@ TEST(Rus6Scenario, TrackingStaysWithinTheIssueBounds) {
   }
   EXPECT_LT(gapPosition, 1e-12);
   EXPECT_LT(gapRotation, 1e-12);
-  // The issue's bounds for the README demo, and those of spec §10 test 22 (closed loop; measured
-  // 1.8e-6 m and 5.3e-6 rad with this Z-Y-Z PD, where the spec's PD uses the rotation vector).
+  // The issue's bounds for the README demo, and those of spec §10 test 22 (measured 1.8e-6 m and
+  // 5.3e-6 rad with this Z-Y-Z PD; closed_loop_test.cpp runs the spec's rotation-vector PD).
   EXPECT_LT(position, 1e-4);
   EXPECT_LT(orientation, 1e-3);
   EXPECT_LT(position, 1e-5);

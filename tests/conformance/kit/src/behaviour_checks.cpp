@@ -30,10 +30,11 @@ Finding checkStandardRun(const ComponentFactory& make) {
   for (const auto& v : c->info().variables) {
     double x = 0.0;
     if (auto e = callError(*c, "getReal('" + v.name + "')", c->getReal(&v.valueRef, 1, &x)); !e.empty()) return failed(e);
-    if (!std::isfinite(x)) return failed("'" + v.name + "' = " + str(x) + " after the standard run");
+    if (!std::isfinite(x) && !(std::isnan(x) && warnedAbout(trace, trace.warnings.size() - 1, v.name)))
+      return failed("'" + v.name + "' = " + str(x) + " after the standard run");
   }
   return passed("exitInitialization and " + std::to_string(kSteps) + " steps of " + str(kStepSize) +
-                " s with start values; every output finite");
+                " s with start values; every output finite or NaN after a warning naming it");
 }
 
 Finding checkDeterminism(const ComponentFactory& make) {
@@ -53,15 +54,15 @@ Finding checkDeterminism(const ComponentFactory& make) {
   ComponentState saved;
   progress("saveState after " + std::to_string(kSteps / 2) + " steps");
   if (auto e = callError(*c, "saveState", c->saveState(saved)); !e.empty()) return failed(e);
-  const Trace start{{before.times.back()}, {before.outputs.back()}};
+  const Trace start{{before.times.back()}, {before.outputs.back()}, {before.warnings.back()}};
   Trace onward = start, again = start;
   for (int k = 0; k < kSteps / 2; ++k)
     if (auto e = step(*c, inputs, kStepSize, onward); !e.empty()) return failed(e);
   progress("restoreState");
   if (auto e = callError(*c, "restoreState", c->restoreState(saved)); !e.empty()) return failed(e);
   Trace restored;
-  if (auto e = record(*c, start.times.back(), restored); !e.empty()) return failed(e);
-  if (auto e = compareTraces(c->info(), Trace{start.times, start.outputs}, restored); !e.empty())
+  if (auto e = record(*c, start.times.back(), Status::ok, restored); !e.empty()) return failed(e);
+  if (auto e = compareTraces(c->info(), start, restored); !e.empty())
     return failed("outputs right after restoreState differ from those at saveState: " + e);
   for (int k = 0; k < kSteps / 2; ++k)
     if (auto e = step(*c, inputs, kStepSize, again); !e.empty()) return failed("after restoreState: " + e);
@@ -92,15 +93,15 @@ Finding checkIndependence(const ComponentFactory& make) {
   });
   if (e.empty()) e = both("setReal(inputs)", setIn);
   if (e.empty()) e = both("exitInitialization", [](Component& c, const Stimulus&) { return c.exitInitialization(); });
-  if (e.empty()) e = record(*a, kStartTime, ta);
-  if (e.empty()) e = record(*b, kStartTime, tb);
+  if (e.empty()) e = record(*a, kStartTime, Status::ok, ta);
+  if (e.empty()) e = record(*b, kStartTime, Status::ok, tb);
   for (int k = 0; k < kSteps && e.empty(); ++k) {
     const double t = ta.times.back();  // the communication points of step(), so both runs see the same times
     e = both("setReal(inputs)", setIn);
     if (e.empty())
       e = both("doStep", [&](Component& c, const Stimulus&) { return c.doStep(t, kStepSize); });
-    if (e.empty()) e = record(*a, t + kStepSize, ta);
-    if (e.empty()) e = record(*b, t + kStepSize, tb);
+    if (e.empty()) e = record(*a, t + kStepSize, Status::ok, ta);
+    if (e.empty()) e = record(*b, t + kStepSize, Status::ok, tb);
   }
   if (!e.empty()) return failed("alternating calls: " + e);
   if (auto d = compareTraces(info, aloneA, ta); !d.empty())

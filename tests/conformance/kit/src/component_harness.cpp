@@ -1,5 +1,6 @@
 #include "component_harness.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -42,14 +43,31 @@ std::string callError(const Component& c, const std::string& call, Status s) {
   return call + " returned " + toString(s) + ": " + c.lastMessage();
 }
 
-std::string record(Component& c, double t, Trace& trace) {
+std::string record(Component& c, double t, Status status, Trace& trace) {
+  const std::string warning = status == Status::warning ? c.lastMessage() : std::string();
   const auto outs = refsWith(c.info(), Causality::output);
   std::vector<double> row(outs.size());
   if (auto e = callError(c, "getReal(outputs)", c.getReal(outs.data(), outs.size(), row.data())); !e.empty())
     return e;
   trace.times.push_back(t);
   trace.outputs.push_back(std::move(row));
+  trace.warnings.push_back(warning);
   return {};
+}
+
+bool warnedAbout(const Trace& trace, std::size_t row, const std::string& name) {
+  const auto partOfName = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.'; };
+  for (std::size_t k = 0; k <= row && k < trace.warnings.size(); ++k) {
+    const std::string& m = trace.warnings[k];
+    for (auto at = m.find(name); at != std::string::npos; at = m.find(name, at + 1)) {
+      const std::size_t end = at + name.size();
+      // A trailing '.' ends a sentence, so only a '.' followed by a name character continues one.
+      const bool continues = end < m.size() && partOfName(m[end]) &&
+                             !(m[end] == '.' && (end + 1 == m.size() || !partOfName(m[end + 1])));
+      if ((at == 0 || !partOfName(m[at - 1])) && !continues) return true;
+    }
+  }
+  return false;
 }
 
 std::string setInputs(Component& c, const Stimulus& inputs) {
@@ -62,7 +80,7 @@ std::string firstNonFinite(const ComponentInfo& info, const Trace& trace) {
     if (v.causality == Causality::output) names.push_back(v.name);
   for (std::size_t k = 0; k < trace.outputs.size(); ++k)
     for (std::size_t i = 0; i < names.size(); ++i)
-      if (!std::isfinite(trace.outputs[k][i])) {
+      if (!std::isfinite(trace.outputs[k][i]) && !(std::isnan(trace.outputs[k][i]) && warnedAbout(trace, k, names[i]))) {
         std::ostringstream os;
         os.precision(10);
         os << "output '" << names[i] << "' = " << trace.outputs[k][i] << " at t = " << trace.times[k] << " s";
@@ -80,8 +98,9 @@ std::string initialize(Component& c, const Stimulus& inputs, Trace& trace) {
   progress("setReal(inputs) during initialization");
   if (auto e = setInputs(c, inputs); !e.empty()) return e;
   progress("exitInitialization");
-  if (auto e = callError(c, "exitInitialization()", c.exitInitialization()); !e.empty()) return e;
-  return record(c, kStartTime, trace);
+  const Status s = c.exitInitialization();
+  if (auto e = callError(c, "exitInitialization()", s); !e.empty()) return e;
+  return record(c, kStartTime, s, trace);
 }
 
 std::string step(Component& c, const Stimulus& inputs, double h, Trace& trace) {
@@ -91,8 +110,9 @@ std::string step(Component& c, const Stimulus& inputs, double h, Trace& trace) {
   call << "doStep(" << t << ", " << h << ")";
   progress(call.str());
   if (auto e = setInputs(c, inputs); !e.empty()) return e;
-  if (auto e = callError(c, call.str(), c.doStep(t, h)); !e.empty()) return e;
-  return record(c, t + h, trace);
+  const Status s = c.doStep(t, h);
+  if (auto e = callError(c, call.str(), s); !e.empty()) return e;
+  return record(c, t + h, s, trace);
 }
 
 std::string standardRun(Component& c, const Stimulus& inputs, Trace& trace) {

@@ -31,6 +31,7 @@ Stimulus perturbedInputs(const ComponentInfo& info);
 struct Trace {
   std::vector<double> times;
   std::vector<std::vector<double>> outputs;  // one row per time, in refsWith(info, output) order
+  std::vector<std::string> warnings;         // per row: the message if the call warned, else ""
 };
 
 // "" if the call succeeded, else "<call> returned <status>: <message>".
@@ -38,9 +39,14 @@ std::string callError(const Component& c, const std::string& call, Status s);
 
 // setReal of every input of the stimulus; "" or the reason it failed.
 std::string setInputs(Component& c, const Stimulus& inputs);
-// Appends the outputs at time t to the trace; "" or the reason getReal failed.
-std::string record(Component& c, double t, Trace& trace);
-// The first non-finite output in the trace ("" if none).
+// Appends the outputs at time t, and the warning `status` of the call that led there, to the trace;
+// "" or the reason getReal failed.
+std::string record(Component& c, double t, Status status, Trace& trace);
+// Whether a warning up to row `row` of the trace names variable `name` (as a whole word).
+bool warnedAbout(const Trace& trace, std::size_t row, const std::string& name);
+// The first non-finite output in the trace ("" if none). An output may be NaN where a warning
+// named it before (or with) that row: a documented singular output (e.g. Z-Y-Z rates at gimbal
+// lock) is NaN with a warning, which is what a component should do there.
 std::string firstNonFinite(const ComponentInfo& info, const Trace& trace);
 
 // Start values in, enterInitialization, inputs, exitInitialization; records the first row.
