@@ -14,12 +14,14 @@ namespace mechsim::cli {
 namespace {
 
 const char* kHelp =
-    "usage: mechsim run SCENARIO [-o FILE] [--threads N] [--set comp.param=value]... [--plugin-path DIR]...\n"
+    "usage: mechsim run SCENARIO [-o FILE] [--threads N] [--stop T] [--set comp.param=value]...\n"
+    "                   [--plugin-path DIR]...\n"
     "\n"
     "Runs the scenario file SCENARIO (YAML, see host/README.md) and writes the recorded variables as CSV.\n"
     "\n"
     "  -o, --output FILE   results file (default: the scenario's `output`, else SCENARIO's name with .csv)\n"
     "  --threads N         worker threads for the step phase (default 2); results do not depend on N\n"
+    "  --stop T            end the run at T s instead of the scenario's stop (a whole number of steps)\n"
     "  --set c.p=VALUE     override parameter p of component c (SI units; a key ending in _deg is in\n"
     "                      degrees; c.parameter_set=NAME selects a named parameter set); repeatable\n"
     "  --plugin-path DIR   search DIR for plugins before MECHSIM_PLUGIN_PATH and the build's folder;\n"
@@ -38,6 +40,7 @@ int runCommand(const std::vector<std::string>& argv) {
   }
   const auto output = args.option("-o", "--output");
   const auto threads = args.option("--threads");
+  const auto stop = args.option("--stop");
   const auto overrides = args.options("--set");
   host::RunOptions options;
   if (threads) options.threads = positiveInteger(args, "--threads", *threads);
@@ -46,6 +49,7 @@ int runCommand(const std::vector<std::string>& argv) {
   const host::PluginRegistry plugins = loadPlugins(path);
 
   host::Scenario scenario = host::loadScenario(file);
+  if (stop) host::applyStop(scenario, *stop);
   for (const auto& o : overrides) host::applyOverride(scenario, o);
   host::Diagram diagram = host::Diagram::build(scenario, plugins);
 

@@ -16,6 +16,12 @@ namespace mechsim::host {
 
 namespace {
 
+// Communication points are start + k*step; a partial last step would break fixed-step components.
+bool wholeSteps(const Experiment& e) {
+  const double steps = (e.stop - e.start) / e.step;
+  return std::abs(steps - std::round(steps)) <= 1e-9 * std::max(1.0, steps);
+}
+
 constexpr double kPi = 3.14159265358979323846;
 const std::string kDegSuffix = "_deg";
 
@@ -118,9 +124,7 @@ Experiment readExperiment(const Reader& r, const YAML::Node& n) {
     os << "experiment.stop (" << e.stop << ") must be greater than experiment.start (" << e.start << ")";
     r.fail(stop, os.str());
   }
-  // Communication points are start + k*step; a partial last step would break fixed-step components.
-  const double steps = (e.stop - e.start) / e.step;
-  if (std::abs(steps - std::round(steps)) > 1e-9 * std::max(1.0, steps)) {
+  if (!wholeSteps(e)) {
     os << "experiment: stop - start = " << e.stop - e.start << " s is not a whole number of steps of "
        << e.step << " s";
     r.fail(step, os.str());
@@ -241,6 +245,24 @@ Scenario loadScenario(const std::filesystem::path& file) {
   Scenario s = parseScenario(text.str(), file.string());
   s.file = file;
   return s;
+}
+
+void applyStop(Scenario& scenario, const std::string& stopText) {
+  Experiment& e = scenario.experiment;
+  Experiment shortened = e;
+  std::ostringstream os;
+  os.precision(17);
+  os << "--stop " << stopText << ": ";
+  if (!parseDouble(trim(stopText), shortened.stop)) throw HostError(os.str() + "not a finite number");
+  if (shortened.stop <= e.start) {
+    os << "must be greater than experiment.start (" << e.start << " s)";
+    throw HostError(os.str());
+  }
+  if (!wholeSteps(shortened)) {
+    os << "stop - start is not a whole number of steps of " << e.step << " s";
+    throw HostError(os.str());
+  }
+  e.stop = shortened.stop;
 }
 
 void applyOverride(Scenario& scenario, const std::string& assignment) {

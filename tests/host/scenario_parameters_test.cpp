@@ -60,6 +60,33 @@ TEST(ScenarioParameters, OverrideReplacesTheFileValue) {
   EXPECT_EQ(sink.rows.back()[0], -3.5);
 }
 
+TEST(ScenarioParameters, StopOverrideShortensTheRunAndIsChecked) {
+  Scenario s = parseScenario(kExperiment +
+                                 "components:\n"
+                                 "  - {name: a, kind: fixture.source, parameters: {slope: 2}}\n"
+                                 "record: [a.y0]\n",
+                             "stop.yaml");
+  const std::size_t fullRows = run(s).rows.size();
+  applyStop(s, "0.5");
+  const MemorySink sink = run(s);
+  EXPECT_EQ(sink.rows.size(), 3u);  // t = 0, 0.25, 0.5
+  EXPECT_LT(sink.rows.size(), fullRows);
+  EXPECT_EQ(sink.rows.back()[0], 1.0);  // y0 = 2 t at t = 0.5, exact
+  const auto refused = [&](const std::string& stop, const std::string& reason) {
+    try {
+      applyStop(s, stop);
+      ADD_FAILURE() << "--stop " << stop << " was accepted";
+    } catch (const HostError& e) {
+      EXPECT_NE(std::string(e.what()).find("--stop " + stop + ": " + reason), std::string::npos) << e.what();
+    }
+  };
+  refused("abc", "not a finite number");
+  refused("nan", "not a finite number");
+  refused("0", "must be greater than experiment.start");
+  refused("0.3", "stop - start is not a whole number of steps");
+  EXPECT_EQ(s.experiment.stop, 0.5);  // a refused value changes nothing
+}
+
 TEST(ScenarioParameters, UnconnectedInputTakesItsStartValue) {
   // x(t) = x0 + u t with explicit Euler is exact for constant u (binary fractions: exact sums).
   const MemorySink sink = run(parseScenario(kExperiment +

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mechsim/test/horizon.hpp"
 #include "scenario_csv.hpp"
 
 namespace mechsim::test {
@@ -86,9 +87,11 @@ namespace {
 
 TEST(HumanoidWalkScenario, TracksTheBalancedGaitWithTheZmpInsideTheSole) {
   const fs::path dir = kWork / "walk";
-  ASSERT_EQ(runMechsim(dir, "run '" + (kScenarios / "humanoid_walk.yaml").string() + "'"), 0) << log(dir);
+  // Both steps, or under the sanitizers the first one and the support exchange at 0.5 s (horizon.hpp).
+  const std::string stop = kSanitizedBuild ? " --stop 0.6" : "";
+  ASSERT_EQ(runMechsim(dir, "run '" + (kScenarios / "humanoid_walk.yaml").string() + "'" + stop), 0) << log(dir);
   const Results r = readCsv(dir / "humanoid_walk.csv");
-  ASSERT_EQ(r.rows.size(), 1001u);  // 0..1 s at 1 ms
+  ASSERT_EQ(r.rows.size(), kSanitizedBuild ? 601u : 1001u);  // 0..1 s at 1 ms
   const auto t = r.values("time [s]");
   double worst = 0.0;
   for (const std::string& header : r.header) {

@@ -64,5 +64,8 @@ Scenario parseScenario(const std::string& text, const std::string& fileName);
 
 // Applies `--set comp.param=value` (value in SI, or degrees for a `_deg` key). Throws HostError.
 void applyOverride(Scenario& scenario, const std::string& assignment);
+// Applies `--stop T`: ends the run at T s instead of experiment.stop (e.g. a quick look at a long
+// scenario). T must be after the start and a whole number of steps from it. Throws HostError.
+void applyStop(Scenario& scenario, const std::string& stopText);
 
 }  // namespace mechsim::host
