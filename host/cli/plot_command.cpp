@@ -63,7 +63,11 @@ int plotCommand(const std::vector<std::string>& argv) {
   const std::filesystem::path csv = args.positionals(1, 1, "RESULTS.csv file")[0];
   const std::filesystem::path dir = outDir ? std::filesystem::path(*outDir) : csv.parent_path();
 
-  const auto figures = host::planFigures(host::readResultColumns(csv), csv, dir.empty() ? "." : dir);
+  const auto columns = host::readResultColumns(csv);
+  for (const auto& c : columns)
+    if (!c.hasFiniteValue) std::cerr << "mechsim plot: " << c.name << " has no finite value; left out\n";
+  const auto figures = host::planFigures(columns, csv, dir.empty() ? "." : dir);
+  if (figures.empty()) throw host::HostError(csv.string() + ": no column has a finite value; nothing to plot");
   const std::filesystem::path gnuplot = findOnPath("gnuplot");
   if (gnuplot.empty())
     throw host::HostError("gnuplot is not on PATH; install it (Debian: apt-get install gnuplot-nox) to plot");

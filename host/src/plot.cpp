@@ -1,5 +1,7 @@
 #include "mechsim/host/plot.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -44,6 +46,14 @@ std::vector<PlotColumn> readResultColumns(const std::filesystem::path& csv) {
     columns.push_back({index, field.substr(0, open), field.substr(open + 2, field.size() - open - 3)});
   }
   if (columns.empty()) throw HostError(csv.string() + ": no data columns to plot");
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream row(line);
+    std::getline(row, field, ',');  // time
+    for (auto& c : columns) {
+      if (!std::getline(row, field, ',')) break;
+      c.hasFiniteValue = c.hasFiniteValue || std::isfinite(std::strtod(field.c_str(), nullptr));
+    }
+  }
   return columns;
 }
 
@@ -51,6 +61,7 @@ std::vector<PlotFigure> planFigures(const std::vector<PlotColumn>& columns, cons
                                     const std::filesystem::path& outDir) {
   std::vector<PlotFigure> figures;
   for (const auto& c : columns) {
+    if (!c.hasFiniteValue) continue;
     const std::string component = c.name.substr(0, c.name.find('.'));
     auto it = figures.begin();
     while (it != figures.end() && !(it->component == component && it->unit == c.unit)) ++it;

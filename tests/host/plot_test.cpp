@@ -32,6 +32,19 @@ TEST(Plot, ColumnsAreGroupedByComponentAndUnit) {
   EXPECT_THAT(script, HasSubstr("using 1:5 with lines title 'a.y'"));
 }
 
+TEST(Plot, ColumnsWithoutAFiniteValueAreLeftOut) {
+  // b.rate is NaN throughout (e.g. Z-Y-Z rates at gimbal lock); a.x is NaN only in its first row.
+  const fs::path csv = writeFile(scratchDir() / "r.csv", "time [s],a.x [m],b.rate [rad/s],b.x [m]\n0,nan,nan,1\n1,2,nan,3\n");
+  const auto columns = readResultColumns(csv);
+  ASSERT_EQ(columns.size(), 3u);
+  EXPECT_TRUE(columns[0].hasFiniteValue);
+  EXPECT_FALSE(columns[1].hasFiniteValue);
+  const auto figures = planFigures(columns, csv, "out");
+  ASSERT_EQ(figures.size(), 2u);  // a [m] and b [m]; b [rad/s] would have no point
+  EXPECT_EQ(figures[1].columns.size(), 1u);
+  EXPECT_EQ(figures[1].columns[0].name, "b.x");
+}
+
 TEST(Plot, FileThatIsNoResultsFileIsRefused) {
   const fs::path csv = writeFile(scratchDir() / "r.csv", "t,x\n0,1\n");
   try {
