@@ -192,7 +192,11 @@ void DaeIntegrator::advanceTo(double tout, double horizon) {
     throw InvalidInputError(os.str());
   }
   Impl& m = *impl_;
-  m.check(IDASetStopTime(m.ida, horizon), "IDASetStopTime", t_);  // never step past the horizon
+  // Never step past the horizon. After an earlier call with a longer horizon IDA may already be
+  // beyond tout; it then only interpolates back, with no new stop time.
+  realtype internal = t_;
+  IDAGetCurrentTime(m.ida, &internal);
+  if (horizon > internal) m.check(IDASetStopTime(m.ida, horizon), "IDASetStopTime", t_);
   realtype reached = t_;
   const int flag = IDASolve(m.ida, tout, &reached, m.y, m.yp, IDA_NORMAL);
   if (flag < 0) {

@@ -63,16 +63,22 @@ TEST(DaeIntegrator, AHorizonLetsItStepPastOutputsAndInterpolate) {
       kIds, tightOptions());
   integrator.reinitialize(0.0, exactDecay(0.0), Eigen::Vector2d(-1.0, 0.0));
   EXPECT_THROW(integrator.advanceTo(0.5, 0.25), InvalidInputError);
-  for (int k = 1; k <= 20; ++k) {
-    const double tout = 0.1 * k;
-    integrator.advanceTo(tout, 2.0);
-    EXPECT_EQ(integrator.time(), tout);
-    // Interpolation is of the method's order, so the stepping bound (1e-8 relative) still holds.
-    EXPECT_LT((integrator.y() - exactDecay(tout)).cwiseAbs().maxCoeff(), 1e-8 * std::exp(-tout)) << tout;
+  // Interpolation is of the method's order, so the stepping bound (1e-8 relative) still holds.
+  const auto expectExact = [&](double t) {
+    EXPECT_EQ(integrator.time(), t);
+    EXPECT_LT((integrator.y() - exactDecay(t)).cwiseAbs().maxCoeff(), 1e-8 * std::exp(-t)) << t;
+  };
+  for (int k = 1; k <= 10; ++k) {
+    integrator.advanceTo(0.1 * k, 2.0);
+    expectExact(0.1 * k);
   }
-  EXPECT_LE(latestResidualTime, 2.0);
-  const long steps = integrator.statistics().steps;
-  EXPECT_LT(steps, 200);  // not one landing per output: the free steps grow to ~0.1 s and beyond
+  EXPECT_GT(latestResidualTime, 1.0);  // it stepped past the last output ...
+  EXPECT_LE(latestResidualTime, 2.0);  // ... but not past the horizon
+  // A plain call behind IDA's own time only interpolates back; a later one steps on to its time.
+  integrator.advanceTo(1.0 + 0.5 * (latestResidualTime - 1.0));
+  expectExact(1.0 + 0.5 * (latestResidualTime - 1.0));
+  integrator.advanceTo(2.5);
+  expectExact(2.5);
 }
 
 TEST(DaeIntegrator, AnalyticJacobianGivesTheSameSolution) {

@@ -83,7 +83,7 @@ class DaeIntegrator {
   // Integrates to tout but lets IDA step past it, as far as `horizon` (≥ tout), and interpolate y, y'
   // at tout. Only for residuals without a discontinuity at tout (inputs given as functions of
   // time). Landing exactly on every tout can force a tiny last step, where the index-2 multipliers
-  // are as noisy as the Newton tolerance allows (~1e-6 instead of ~1e-9).
+  // are as noisy as the Newton tolerance allows.
   void advanceTo(double tout, double horizon);
 
   double time() const noexcept { return t_; }
