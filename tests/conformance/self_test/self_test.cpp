@@ -23,6 +23,13 @@ TEST(ConformanceKit, CorrectFixturePassesEveryCheck) {
   EXPECT_EQ(r.results.size(), 1u + 9u * 3u + 8u);
 }
 
+// A NaN output with a warning naming it is what a documented singular output does: no defect.
+TEST(ConformanceKit, AnnouncedNanOutputPassesEveryCheck) {
+  const Report r = runPlugin(fixturePlugin("announced_nan_output"));
+  EXPECT_EQ(r.count(Verdict::failed), 0) << failures(r);
+  EXPECT_EQ(r.count(Verdict::skipped), 0);
+}
+
 struct Defect {
   const char* fixture;
   const char* check;
@@ -50,7 +57,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Defect{"hidden_global_state", "component.independence", "slider_crank.plant"},
                       Defect{"wrong_ik_velocity", "ik.velocity", "mechanism"},
                       Defect{"inconsistent_inverse_dynamics", "dynamics.inverse_forward", "mechanism"},
-                      Defect{"wrong_abi", "plugin.descriptor", "plugin"}),
+                      Defect{"wrong_abi", "plugin.descriptor", "plugin"},
+                      Defect{"silent_nan_output", "component.run", "slider_crank.plant"}),
     [](const ::testing::TestParamInfo<Defect>& info) { return std::string(info.param.fixture); });
 
 TEST(ConformanceKit, CrashIsReportedWithTheSignalAndTheCall) {
