@@ -22,10 +22,7 @@ ZmpExcursion zmpExcursion(const HumanoidModel& model, const GaitParameters& gp, 
   InverseDynamicsResult r;
   for (int i = 0; i <= n; ++i) {
     const GaitSample g = gait.sample(std::min(i * dt, gait.endTime()));
-    IkTarget target;
-    target.pelvis = g.pelvis;
-    target.foot[0] = g.ankle[0];
-    target.foot[1] = g.ankle[1];
+    const IkTarget target = g.ikTarget();
     ik.solve(target, IkLevel::acceleration, q, v, a);
     id.compute(q, v, a, g.stance, r);
     const int st = g.stance[0] ? 0 : 1;

@@ -74,6 +74,14 @@ Gait::Gait(GaitParameters p) : p_(p), w_(0.0) {
 
 double Gait::endTime() const noexcept { return p_.mode == GaitMode::R0 ? p_.T : p_.nSteps * p_.stepTime; }
 
+IkTarget GaitSample::ikTarget() const {
+  IkTarget target;
+  target.pelvis = pelvis;
+  target.foot[0] = ankle[0];
+  target.foot[1] = ankle[1];
+  return target;
+}
+
 GaitSample Gait::sample(double t) const {
   if (!(t >= 0.0) || t > endTime() * (1 + 1e-12)) {
     std::ostringstream os;

@@ -59,10 +59,7 @@ TEST(HumanoidComponents, ChainReproducesTheModelInThesisMode) {
 
   const humanoid::HumanoidModel model(humanoid::HumanoidParameters::thesisSet());
   const humanoid::GaitSample g = humanoid::Gait(humanoid::GaitParameters{}).sample(t);
-  humanoid::IkTarget target;
-  target.pelvis = g.pelvis;
-  target.foot[0] = g.ankle[0];
-  target.foot[1] = g.ankle[1];
+  const humanoid::IkTarget target = g.ikTarget();
   Eigen::VectorXd q, v, a;
   humanoid::LegIk(model).solve(target, humanoid::IkLevel::acceleration, q, v, a);
   humanoid::InverseDynamicsResult r;

@@ -21,10 +21,7 @@ inline GaitRun runGait(const humanoid::HumanoidModel& model, const humanoid::Gai
   GaitRun run;
   for (double t = 0.0; t <= gait.endTime() + 1e-12; t += dt) {
     const humanoid::GaitSample g = gait.sample(t);
-    humanoid::IkTarget target;
-    target.pelvis = g.pelvis;
-    target.foot[0] = g.ankle[0];
-    target.foot[1] = g.ankle[1];
+    const humanoid::IkTarget target = g.ikTarget();
     Eigen::VectorXd q, v, a;
     ik.solve(target, humanoid::IkLevel::acceleration, q, v, a);
     humanoid::InverseDynamicsResult r;

@@ -23,10 +23,7 @@ TEST(HumanoidPhysicalMode, DoubleSupportIsTheMinimumNormSplitWithAWarning) {
   const double l = model.parameters().dsLength;
   for (double t : {0.0, 0.13, 0.37}) {  // a user trajectory: the R1 poses with both feet declared stance
     const GaitSample g = gait.sample(t);
-    IkTarget target;
-    target.pelvis = g.pelvis;
-    target.foot[0] = g.ankle[0];
-    target.foot[1] = g.ankle[1];
+    const IkTarget target = g.ikTarget();
     Eigen::VectorXd q, v, a;
     ik.solve(target, IkLevel::acceleration, q, v, a);
     const bool both[2] = {true, true};

@@ -115,10 +115,7 @@ TEST(HumanoidNoc, TdotMatchesFiniteDifferenceAndThesisFormOnlyInPlane) {
   const Gait gait{GaitParameters{}};
   for (double t : {0.1, 0.3, 0.7}) {
     const GaitSample g = gait.sample(t);
-    IkTarget target;
-    target.pelvis = g.pelvis;
-    target.foot[0] = g.ankle[0];
-    target.foot[1] = g.ankle[1];
+    const IkTarget target = g.ikTarget();
     Eigen::VectorXd q, v, a;
     ik.solve(target, IkLevel::acceleration, q, v, a);
     noc.update(q, v);
@@ -200,10 +197,7 @@ TEST(HumanoidPhysicalMode, GroundWrenchBalancesTheBaseRows) {
     EXPECT_LT(r.baseResidual.cwiseAbs().maxCoeff(), 1e-10);  // V22
     // f = Σ m_k a_Gk − M g_vec, with a_Gk from the forward recursion (independent of b).
     const GaitSample g = gait.sample(run.t[i]);
-    IkTarget target;
-    target.pelvis = g.pelvis;
-    target.foot[0] = g.ankle[0];
-    target.foot[1] = g.ankle[1];
+    const IkTarget target = g.ikTarget();
     Eigen::VectorXd q, v, a;
     ik.solve(target, IkLevel::acceleration, q, v, a);
     core::forwardKinematics(model.tree(), d, q, v, a);

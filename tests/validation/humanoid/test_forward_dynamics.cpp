@@ -19,10 +19,7 @@ struct Reference {
   explicit Reference(const HumanoidModel& m) : gait(GaitParameters{}), ik(m), id(m) {}
   void at(double t) {
     g = gait.sample(std::min(t, gait.endTime()));
-    IkTarget target;
-    target.pelvis = g.pelvis;
-    target.foot[0] = g.ankle[0];
-    target.foot[1] = g.ankle[1];
+    const IkTarget target = g.ikTarget();
     ik.solve(target, IkLevel::acceleration, q, v, a);
     id.compute(q, v, a, g.stance, r);
   }
@@ -46,23 +43,35 @@ core::Vector6d momentum(const HumanoidModel& m, const Eigen::VectorXd& q, const 
   return core::centroidalMomentum(m.tree(), d);
 }
 
+// Flight without contact, integrated tightly enough for the 1e-6 conservation bounds.
+ForwardDynamicsOptions freeFlightOptions() {
+  ForwardDynamicsOptions o;
+  o.contact = ContactMode::none;
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  return o;
+}
+
+// Pelvis 0.8 m up, knees bent, random base and joint rates (toes locked), reproducible by seed.
+void randomFlightState(const HumanoidModel& m, unsigned seed, Eigen::VectorXd& q, Eigen::VectorXd& v) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  q = m.tree().neutralConfiguration();
+  v.resize(kNv);
+  for (int i = 0; i < kNv; ++i) v[i] = u(rng);
+  v[12] = v[19] = 0.0;  // the toes are locked
+  q.segment<3>(4) << 0.0, 0.0, 0.8;
+  q[7 + 2] = q[7 + 9] = 0.5;  // knees bent
+}
+
 TEST(HumanoidForwardDynamics, FreeFlightConservesMomentumAndEnergy) {
   // V30: no gravity, zero torques, no contact: P, L about the CoM and E are constants of the motion.
   HumanoidParameters p = HumanoidParameters::defaults();
   p.gravity = 0.0;
   const HumanoidModel m(p);
-  ForwardDynamicsOptions o;
-  o.contact = ContactMode::none;
-  o.rtol = 1e-10;
-  o.atol = 1e-12;
-  HumanoidForwardDynamics fd(m, o);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::VectorXd q = m.tree().neutralConfiguration(), v(kNv);
-  for (int i = 0; i < kNv; ++i) v[i] = u(rng);
-  v[12] = v[19] = 0.0;  // the toes are locked
-  q.segment<3>(4) << 0.0, 0.0, 0.8;
-  q[7 + 2] = q[7 + 9] = 0.5;  // knees bent
+  HumanoidForwardDynamics fd(m, freeFlightOptions());
+  Eigen::VectorXd q, v;
+  randomFlightState(m, 7, q, v);
   fd.initialize(0.0, q, v, Eigen::VectorXd::Zero(kJoints));
   const core::Vector6d h0 = momentum(m, q, v);
   const double E0 = fd.energy();
@@ -91,18 +100,9 @@ TEST(HumanoidForwardDynamics, FreeFlightWithGravityFallsAsOneBody) {
   const HumanoidModel m;
   double M = 0.0;
   for (const auto& b : m.parameters().bodies) M += b.mass;
-  ForwardDynamicsOptions o;
-  o.contact = ContactMode::none;
-  o.rtol = 1e-10;
-  o.atol = 1e-12;
-  HumanoidForwardDynamics fd(m, o);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::VectorXd q = m.tree().neutralConfiguration(), v(kNv);
-  for (int i = 0; i < kNv; ++i) v[i] = u(rng);
-  v[12] = v[19] = 0.0;  // the toes are locked
-  q.segment<3>(4) << 0.0, 0.0, 0.8;
-  q[7 + 2] = q[7 + 9] = 0.5;  // knees bent
+  HumanoidForwardDynamics fd(m, freeFlightOptions());
+  Eigen::VectorXd q, v;
+  randomFlightState(m, 11, q, v);
   fd.initialize(0.0, q, v, Eigen::VectorXd::Zero(kJoints));
   const core::Vector6d h0 = momentum(m, q, v);
   const double E0 = fd.energy(), g = m.parameters().gravity;

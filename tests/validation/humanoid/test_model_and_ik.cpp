@@ -158,10 +158,7 @@ TEST(LegIk, RatesMatchCentralDifferencesAlongTheGait) {
     const Gait gait(gp);
     auto solve = [&](double t, IkLevel level, Eigen::VectorXd& q, Eigen::VectorXd& v, Eigen::VectorXd& a) {
       const GaitSample g = gait.sample(t);
-      IkTarget target;
-      target.pelvis = g.pelvis;
-      target.foot[0] = g.ankle[0];
-      target.foot[1] = g.ankle[1];
+      const IkTarget target = g.ikTarget();
       ik.solve(target, level, q, v, a);
     };
     for (double t : {0.05, 0.13, 0.25, 0.37, 0.61, 0.77, 0.93}) {
@@ -218,10 +215,7 @@ TEST(LegIk, PlanarGaitAndThesisAnglesAtZero) {
     const Gait gait(gp);
     for (double t = 0.0; t <= 1.0; t += 0.01) {
       const GaitSample g = gait.sample(t);
-      IkTarget target;
-      target.pelvis = g.pelvis;
-      target.foot[0] = g.ankle[0];
-      target.foot[1] = g.ankle[1];
+      const IkTarget target = g.ikTarget();
       Eigen::VectorXd q, v, a;
       ik.solve(target, IkLevel::velocity, q, v, a);
       for (int leg = 0; leg < 2; ++leg) {

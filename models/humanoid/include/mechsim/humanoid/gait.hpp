@@ -34,6 +34,10 @@ struct GaitSample {
   FrameMotion ankle[2]; // ankle centres A, foot orientation flat
   bool stance[2] = {false, false};
   int step = 0;
+
+  // The leg-IK target of this sample: pelvis c and the ankle centres A as foot points (the default
+  // ik.foot_point), arms and trunk at zero.
+  IkTarget ikTarget() const;
 };
 
 class Gait {
