@@ -46,7 +46,6 @@ components:
       initial.alpha_deg: 0
       initial.beta_deg: 25
       initial.gamma_deg: 15
-      restart_on_input_change: 0   # integrate through the 1 ms torque steps (faster; same result to 1e-8)
       fe.fz: 2
       fe.mz: 0.5
 

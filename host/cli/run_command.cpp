@@ -6,6 +6,7 @@
 #include "mechsim/host/diagram.hpp"
 #include "mechsim/host/master.hpp"
 #include "mechsim/host/scenario.hpp"
+#include "mechsim/host/solver_summary.hpp"
 #include "plugin_options.hpp"
 #include "progress_bar.hpp"
 
@@ -65,6 +66,7 @@ int runCommand(const std::vector<std::string>& argv) {
     std::cerr << "mechsim run: results up to the failure are in " << results.string() << "\n";
     throw;
   }
+  for (const std::string& line : host::solverSummary(diagram)) std::cerr << "mechsim run: " << line << "\n";
   std::cerr << "mechsim run: " << diagram.instances().size() << " components, " << diagram.recorded().size()
             << " recorded variables, results in " << results.string() << "\n";
   return 0;

@@ -28,6 +28,11 @@ struct VariableInfo {
   std::vector<ValueRef> dependsOn;
 };
 
+// Locals named "solver.<counter>" are a component's cumulative integrator counters (steps,
+// jacobian_evaluations, ...; see plugins/sdk solver_statistics.hpp). The host prints them per
+// communication step in its run summary.
+inline constexpr const char* kSolverStatisticsPrefix = "solver.";
+
 inline const char* toString(Causality c) noexcept {
   switch (c) {
     case Causality::parameter: return "parameter";

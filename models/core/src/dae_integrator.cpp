@@ -6,6 +6,8 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "mechsim/core/eigen_dense_lu.hpp"
+
 #include <cstdlib>
 #include <sstream>
 
@@ -108,12 +110,14 @@ struct DaeIntegrator::Impl {
 
 DaeIntegrator::DaeIntegrator(int size, DaeResidualFunction residual, Eigen::VectorXd differentialIds,
                              DaeOptions options, DaeJacobianFunction jacobian)
-    : impl_(std::make_unique<Impl>()), n_(size), y_(Eigen::VectorXd::Zero(size)), yp_(y_) {
+    : impl_(std::make_unique<Impl>()), n_(size), options_(options), y_(Eigen::VectorXd::Zero(size)), yp_(y_) {
   if (size <= 0) throw InvalidInputError("DaeIntegrator: size must be > 0");
   if (differentialIds.size() != size)
     throw InvalidInputError("DaeIntegrator: differentialIds has the wrong size");
   if (options.absoluteTolerances.size() != 0 && options.absoluteTolerances.size() != size)
     throw InvalidInputError("DaeIntegrator: absoluteTolerances has the wrong size");
+  if (!(options.jacobianReuseCjChange >= 0.0 && options.jacobianReuseCjChange < 1.0))
+    throw InvalidInputError("DaeIntegrator: jacobianReuseCjChange must lie in [0, 1)");
   Impl& m = *impl_;
   m.residual = std::move(residual);
   m.jacobian = std::move(jacobian);
@@ -143,12 +147,16 @@ DaeIntegrator::DaeIntegrator(int size, DaeResidualFunction residual, Eigen::Vect
   m.check(IDASetId(m.ida, m.ids), "IDASetId", 0.0);  // which components are differential
   m.check(IDASetSuppressAlg(m.ida, options.suppressAlgebraicErrorControl ? SUNTRUE : SUNFALSE),
           "IDASetSuppressAlg", 0.0);
-  m.matrix = SUNDenseMatrix(size, size, m.context);                  // dense Newton matrix
-  m.linearSolver = SUNLinSol_Dense(m.y, m.matrix, m.context);         // LU with partial pivoting
+  m.matrix = SUNDenseMatrix(size, size, m.context);  // dense Newton matrix
+  m.linearSolver = options.linearSolver == DaeLinearSolver::eigenDense
+                       ? makeEigenDenseLuSolver(size, m.context)   // LU with partial pivoting (Eigen)
+                       : SUNLinSol_Dense(m.y, m.matrix, m.context);  // the same, SUNDIALS' own
+  if (!m.matrix || !m.linearSolver) throw DaeError("DaeIntegrator: cannot allocate the linear solver", 0.0);
   m.check(IDASetLinearSolver(m.ida, m.linearSolver, m.matrix), "IDASetLinearSolver", 0.0);
   if (m.jacobian) m.check(IDASetJacFn(m.ida, &Impl::jacobianCallback), "IDASetJacFn", 0.0);
   m.check(IDASetMaxNumSteps(m.ida, options.maxStepsPerCall), "IDASetMaxNumSteps", 0.0);
   m.check(IDASetMaxOrd(m.ida, options.maxOrder), "IDASetMaxOrd", 0.0);
+  m.check(IDASetDeltaCjLSetup(m.ida, options.jacobianReuseCjChange), "IDASetDeltaCjLSetup", 0.0);
   if (options.maxStepSize > 0.0) m.check(IDASetMaxStep(m.ida, options.maxStepSize), "IDASetMaxStep", 0.0);
   if (options.initialStepSize > 0.0)
     m.check(IDASetInitStep(m.ida, options.initialStepSize), "IDASetInitStep", 0.0);
@@ -161,6 +169,8 @@ void DaeIntegrator::reinitialize(double t, const Eigen::VectorXd& y, const Eigen
   if (!y.allFinite() || !yp.allFinite())
     throw InvalidInputError("DaeIntegrator::reinitialize: non-finite initial values");
   Impl& m = *impl_;
+  earlierRuns_ = statistics();  // IDAReInit zeroes IDA's counters
+  ++earlierRuns_.reinitializations;
   view(m.y) = y;
   view(m.yp) = yp;
   m.check(IDAReInit(m.ida, t, m.y, m.yp), "IDAReInit", t);
@@ -209,13 +219,30 @@ void DaeIntegrator::advanceTo(double tout, double horizon) {
   yp_ = view(m.yp);
 }
 
+DaeStatistics& DaeStatistics::operator+=(const DaeStatistics& o) {
+  steps += o.steps;
+  residualEvaluations += o.residualEvaluations;
+  jacobianResidualEvaluations += o.jacobianResidualEvaluations;
+  jacobianEvaluations += o.jacobianEvaluations;
+  linearSolverSetups += o.linearSolverSetups;
+  nonlinearIterations += o.nonlinearIterations;
+  errorTestFailures += o.errorTestFailures;
+  nonlinearConvergenceFailures += o.nonlinearConvergenceFailures;
+  reinitializations += o.reinitializations;
+  lastOrder = o.lastOrder;
+  lastStepSize = o.lastStepSize;
+  return *this;
+}
+
 DaeStatistics DaeIntegrator::statistics() const {
   const Impl& m = *impl_;
   DaeStatistics s;
   long v = 0;
   IDAGetNumSteps(m.ida, &v), s.steps = v;
   IDAGetNumResEvals(m.ida, &v), s.residualEvaluations = v;
+  IDAGetNumLinResEvals(m.ida, &v), s.jacobianResidualEvaluations = v;
   IDAGetNumJacEvals(m.ida, &v), s.jacobianEvaluations = v;
+  IDAGetNumLinSolvSetups(m.ida, &v), s.linearSolverSetups = v;
   IDAGetNumErrTestFails(m.ida, &v), s.errorTestFailures = v;
   IDAGetNumNonlinSolvIters(m.ida, &v), s.nonlinearIterations = v;
   IDAGetNumNonlinSolvConvFails(m.ida, &v), s.nonlinearConvergenceFailures = v;
@@ -225,7 +252,9 @@ DaeStatistics DaeIntegrator::statistics() const {
   realtype h = 0;
   IDAGetLastStep(m.ida, &h);
   s.lastStepSize = h;
-  return s;
+  DaeStatistics total = earlierRuns_;
+  total += s;
+  return total;
 }
 
 }  // namespace mechsim::core

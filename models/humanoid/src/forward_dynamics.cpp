@@ -75,6 +75,7 @@ void HumanoidForwardDynamics::initialize(double t0, const Eigen::VectorXd& q, co
   o.absoluteTolerances = Eigen::VectorXd::Constant(dae_.size(), options_.multiplierTolerance);
   o.absoluteTolerances.head(kNq + kNv).setConstant(options_.atol);
   o.initialStepSize = options_.initialStepSize;
+  o.jacobianReuseCjChange = options_.jacobianReuseCjChange;
   ida_ = std::make_unique<core::DaeIntegrator>(
       dae_.size(),
       [this](double t, core::ConstVectorRef y, core::ConstVectorRef yp, core::VectorRef r) {
@@ -119,8 +120,7 @@ void HumanoidForwardDynamics::reinitialize(double t, Eigen::VectorXd q, Eigen::V
 void HumanoidForwardDynamics::setInput(const Eigen::VectorXd& u) {
   if (u.size() != kJoints) throw core::InvalidInputError("humanoid forward dynamics: u needs 22 joint torques");
   inputFunction_ = nullptr;
-  u_ = u;
-  reinitialize(time(), q(), v());
+  u_ = u;  // only the residual changes: IDA continues (its error test absorbs the jump)
 }
 
 void HumanoidForwardDynamics::setInputFunction(InputFunction f) {
@@ -139,10 +139,13 @@ void HumanoidForwardDynamics::switchSupport() {
   const Eigen::VectorXd vPlus = projectVelocity(q, vMinus, r);
   impacts_.push_back(r);
   reinitialize(time(), q, vPlus);
+  restartPending_ = true;  // the next input belongs to the new support: restart consistently with it
 }
 
 void HumanoidForwardDynamics::advanceTo(double t) {
   if (!ida_) throw core::InvalidInputError("humanoid forward dynamics: advanceTo before initialize");
+  if (restartPending_) reinitialize(time(), q(), v());  // consistent v̇, λ under the input now held
+  restartPending_ = false;
   if (options_.contact == ContactMode::alternating) {
     const double Ts = options_.stepTime;
     for (;;) {
@@ -167,6 +170,7 @@ double HumanoidForwardDynamics::energy() const { return dae_.energy(ida_->y()); 
 core::DaeStatistics HumanoidForwardDynamics::statistics() const { return ida_->statistics(); }
 
 std::vector<double> HumanoidForwardDynamics::saveState() const {
+  restartPending_ = true;
   std::vector<double> s;
   s.push_back(time());
   s.push_back(system_.stance() ? static_cast<double>(*system_.stance()) : -1.0);
@@ -198,6 +202,7 @@ void HumanoidForwardDynamics::restoreState(const std::vector<double>& s) {
   const Eigen::Map<const Eigen::VectorXd> y(s.data() + head, static_cast<Eigen::Index>(n)),
       yp(s.data() + head + n, static_cast<Eigen::Index>(n));
   ida_->reinitialize(s[0], y, yp);
+  restartPending_ = true;  // as the saving run does
 }
 
 }  // namespace mechsim::humanoid

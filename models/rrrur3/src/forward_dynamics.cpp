@@ -81,9 +81,18 @@ Plant::Plant(const Model& model, PlantOptions options, const PlatformShares& sha
 
 Plant::~Plant() = default;
 
+namespace {
+
+// |F|inf allowed at a (re)start: an IK start is consistent to round-off; a state the integrator
+// reached (restore, requestRestart) carries its constraint drift, a few times its tolerances.
+constexpr double kStartResidualLimit = 1e-10, kRestartResidualLimit = 1e-7;
+
+}  // namespace
+
 void Plant::initialize(double t0, const JointVector& q, const JointVector& v, const Vector6d& fe) {
   system_.setExternalLoad(fe);
   restore(t0, q, v);
+  residualLimit_ = kStartResidualLimit;
 }
 
 void Plant::restore(double t, const JointVector& q, const JointVector& v) {
@@ -93,6 +102,7 @@ void Plant::restore(double t, const JointVector& q, const JointVector& v) {
   q_ = q;
   v_ = v;
   running_ = false;
+  residualLimit_ = kRestartResidualLimit;
 }
 
 void Plant::restart(const Vector6d& tau) {
@@ -101,10 +111,10 @@ void Plant::restart(const Vector6d& tau) {
   dae_.consistentValues(t_, q_, v_, tau_, y, yp);
   dae_.residual(t_, y, yp, tau_, r);
   initialResidual_ = r.cwiseAbs().maxCoeff();
-  if (!(initialResidual_ <= 1e-10)) {
+  if (!(initialResidual_ <= residualLimit_)) {
     std::ostringstream os;
     os << "rrrur3 plant: inconsistent initial state at t = " << t_ << " s (|F|inf = " << initialResidual_
-       << " > 1e-10); start from an IK solution";
+       << " > " << residualLimit_ << "); start from an IK solution";
     throw core::ModelError(os.str());
   }
   if (!integrator_) {
@@ -114,6 +124,7 @@ void Plant::restart(const Vector6d& tau) {
     o.absoluteTolerances.head(18).setConstant(options_.positionTolerance);
     o.absoluteTolerances.segment(18, 18).setConstant(options_.velocityTolerance);
     o.maxStepSize = options_.maxStepSize;
+    o.jacobianReuseCjChange = options_.jacobianReuseCjChange;
     integrator_ = std::make_unique<core::DaeIntegrator>(
         dae_.size(), [this](double t, core::ConstVectorRef yy, core::ConstVectorRef yyp, core::VectorRef rr) {
           dae_.residual(t, yy, yyp, tau_, rr);
@@ -122,6 +133,7 @@ void Plant::restart(const Vector6d& tau) {
   }
   integrator_->reinitialize(t_, y, yp);
   running_ = true;
+  residualLimit_ = kRestartResidualLimit;
 }
 
 void Plant::step(double h, const Vector6d& tau) {

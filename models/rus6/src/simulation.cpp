@@ -23,6 +23,7 @@ ForwardSimulation::ForwardSimulation(const Model& model, ToolLoad load, TorqueFu
       Eigen::VectorXd::Constant(nc, o.driftMultiplierTolerance), o.positionTolerance;
   options.maxStepSize = o.maxStepSize;
   options.initialStepSize = o.initialStepSize;
+  options.jacobianReuseCjChange = o.jacobianReuseCjChange;
   Eigen::VectorXd ids(kSize);
   ids << dae_.differentialIds(), 1.0;
   core::DaeJacobianFunction jacobian;

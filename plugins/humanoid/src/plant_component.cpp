@@ -78,16 +78,21 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
     addOutput(std::string("pelvis.") + angleNames[i] + ".dot", &zyzRates_[i], "rad/s",
               std::string("pelvis ZYZ rate d") + angleNames[i] + "/dt = (E^-1 omega); NaN where |sin theta| < zyz.singular_tol",
               init);
+  // Declared after everything else so that earlier value references stay those of version 1.1.
+  addParameter("fd.jacobian_reuse", &jacobianReuse_, "1", sdk::kJacobianReuseDescription);
+  declareSolverStatistics(solver_);
 }
 
 void PlantComponent::onEnterInitialization(double, double startTime, double) {
   if (contactMode_ != 0 && contactMode_ != 1) throw core::InvalidInputError("parameter 'contact.mode' must be 0 or 1");
   if (firstStance_ != 0 && firstStance_ != 1) throw core::InvalidInputError("parameter 'contact.first_stance' must be 0 or 1");
   if (!(rtol_ > 0) || !(atol_ > 0)) throw core::InvalidInputError("parameters 'fd.rtol' and 'fd.atol' must be > 0");
+  sdk::requireJacobianReuse("fd.jacobian_reuse", jacobianReuse_);
   model_ = std::make_unique<humanoid::HumanoidModel>(modelParameters());
   humanoid::ForwardDynamicsOptions o;
   o.rtol = rtol_;
   o.atol = atol_;
+  o.jacobianReuseCjChange = jacobianReuse_;
   o.contact = contactMode_ == 0 ? humanoid::ContactMode::alternating : humanoid::ContactMode::none;
   o.stepTime = stepTime_;
   o.firstStance = firstStance_ == 0 ? humanoid::Side::left : humanoid::Side::right;
@@ -152,6 +157,7 @@ void PlantComponent::updateStateOutputs() {
   normError_ = q.head<4>().norm() - 1.0;
   energy_ = fd_->energy();
   impact_ = fd_->impacts().empty() ? 0.0 : fd_->impacts().back().impactVelocity;
+  solver_.set(fd_->statistics());
 }
 
 std::string PlantComponent::zyzSingularWarning() const {

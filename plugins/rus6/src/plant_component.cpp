@@ -16,6 +16,7 @@
 #include "mechsim/rus6/joint_space.hpp"
 #include "mechsim/rus6/simulation.hpp"
 #include "mechsim/rus6_plugin/components.hpp"
+#include "mechsim/sdk/solver_statistics.hpp"
 #include "model_component.hpp"
 
 namespace mechsim::rus6_plugin {
@@ -80,17 +81,22 @@ class PlantComponent final : public ModelComponent {
       addLocal(leg + ".branch", &sigma_[i], "1", "current branch sign sigma (the plant never enforces a mode after t0)");
       addLocal(leg + ".cos_theta8", &cosTheta8_[i], "1", "|cos theta8| (U-joint margin)");
     }
+    // Declared last so that earlier value references stay those of version 1.0.
+    addParameter("jacobian_reuse", &jacobianReuse_, "1", sdk::kJacobianReuseDescription);
+    declareSolverStatistics(solver_);
   }
 
  private:
   void onEnterInitialization(double tolerance, double startTime, double stopTime) override {
     ModelComponent::onEnterInitialization(tolerance, startTime, stopTime);
     rus6::requirePhysicalInertias(model().parameters());  // §7.6: refuse before anything runs
+    sdk::requireJacobianReuse("jacobian_reuse", jacobianReuse_);
   }
 
   void onExitInitialization() override {
     rus6::SimulationOptions options;
     options.relativeTolerance = rtol_ > 0 ? rtol_ : tolerance() > 0 ? tolerance() : 1e-8;
+    options.jacobianReuseCjChange = jacobianReuse_;
     sim_ = std::make_unique<rus6::ForwardSimulation>(
         model(), rus6::toolLoadOf(model().parameters()),
         [this](double, core::ConstVectorRef, core::ConstVectorRef) { return tau_; }, options);
@@ -160,12 +166,13 @@ class PlantComponent final : public ModelComponent {
     monitor_ = sim_->monitor();
     constraintResidual_ = std::max(monitor_.positionResidual, monitor_.velocityResidual);
     lambda_ = sim_->y().segment<18>(rus6::ForwardDynamicsSystem::kPositions + rus6::ForwardDynamicsSystem::kVelocities);
+    solver_.set(sim_->statistics());
   }
 
   using Joints = Eigen::Matrix<double, rus6::kJointCoordinates, 1>;
   rus6::Vector6d startPose_ = (rus6::Vector6d() << 0, 0, 0.3, 0, 0, 0).finished();
   rus6::Vector6d startTwist_ = rus6::Vector6d::Zero();
-  double rtol_ = 0;
+  double rtol_ = 0, jacobianReuse_ = sdk::kPlantJacobianReuse;
   rus6::Vector6d tau_ = rus6::Vector6d::Zero();
   rus6::Vector6d task_[3] = {rus6::Vector6d::Zero(), rus6::Vector6d::Zero(), rus6::Vector6d::Zero()};
   Eigen::Vector4d quaternion_ = Eigen::Vector4d::Zero();
@@ -175,6 +182,7 @@ class PlantComponent final : public ModelComponent {
   double constraintResidual_ = 0;
   Eigen::Matrix<double, 18, 1> lambda_ = Eigen::Matrix<double, 18, 1>::Zero();
   rus6::Vector6d sigma_ = rus6::Vector6d::Zero(), cosTheta8_ = rus6::Vector6d::Zero();
+  sdk::SolverStatistics solver_;
   std::unique_ptr<rus6::ForwardSimulation> sim_;
   mutable bool restartPending_ = false;
   Eigen::VectorXd pendingY_;

@@ -1,18 +1,11 @@
-// Humanoid benchmarks: inverse dynamics per call (NOC as the thesis, recursive Newton–Euler), the
-// closed-form leg IK per call (position, velocity and acceleration of both legs), and the real-time
-// factor of scenarios/humanoid_walk.yaml (1 ms step, 1 s simulated; the counter `rtf` is simulated
-// time over wall time).
+// Humanoid benchmarks: inverse dynamics per call (NOC as the thesis, recursive Newton–Euler) and the
+// closed-form leg IK per call (position, velocity and acceleration of both legs). The walk
+// scenario's real-time factor is in tests/bench/realtime.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <random>
 
 #include "humanoid_test_util.hpp"
-#include "mechsim/host/diagram.hpp"
-#include "mechsim/host/master.hpp"
-#include "mechsim/host/plugin_loader.hpp"
-#include "mechsim/host/result_sink.hpp"
-#include "mechsim/host/scenario.hpp"
 #include "mechsim/humanoid/inverse_dynamics.hpp"
 
 namespace {
@@ -63,29 +56,6 @@ void BM_HumanoidLegIk(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_HumanoidLegIk);
-
-class NullSink final : public host::ResultSink {
- public:
-  void begin(const std::vector<std::string>&) override {}
-  void row(double, const std::vector<double>&) override {}
-};
-
-void BM_HumanoidWalkScenarioRealTimeFactor(benchmark::State& state) {
-  const host::PluginRegistry plugins({std::filesystem::path(MECHSIM_BUILD_PLUGIN_DIR)});
-  const host::Scenario scenario =
-      host::loadScenario(std::filesystem::path(MECHSIM_SOURCE_DIR) / "scenarios" / "humanoid_walk.yaml");
-  const double simulated = scenario.experiment.stop - scenario.experiment.start;
-  double wall = 0.0;
-  for (auto _ : state) {
-    host::Diagram d = host::Diagram::build(scenario, plugins);
-    NullSink sink;
-    const auto t0 = std::chrono::steady_clock::now();
-    host::runDiagram(d, sink, {1, {}, {}});
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  }
-  state.counters["rtf"] = simulated * static_cast<double>(state.iterations()) / wall;
-}
-BENCHMARK(BM_HumanoidWalkScenarioRealTimeFactor)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 

@@ -1,13 +1,6 @@
-// rrrur3 per-call costs and the closed-loop real-time factor (issue 4, "Benchmarks").
+// rrrur3 per-call costs; the scenarios' real-time factors are in tests/bench/realtime.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
-#include <filesystem>
-
-#include "mechsim/host/diagram.hpp"
-#include "mechsim/host/master.hpp"
-#include "mechsim/host/plugin_loader.hpp"
-#include "mechsim/host/scenario.hpp"
 #include "mechsim/rrrur3/forward_dynamics.hpp"
 #include "mechsim/rrrur3/inverse_dynamics.hpp"
 #include "mechsim/rrrur3/reduced_statics.hpp"
@@ -89,25 +82,5 @@ void ForwardAccelerations(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(forwardAccelerations(s.model, system, s.q, s.qd, tau));
 }
 BENCHMARK(ForwardAccelerations);
-
-// The trocar scenario (5 s of simulated time at 1 ms): counter rt_factor = simulated / wall time.
-void TrocarScenarioRealTimeFactor(benchmark::State& state) {
-  namespace fs = std::filesystem;
-  static const mechsim::host::PluginRegistry plugins({fs::path(MECHSIM_BUILD_PLUGIN_DIR)});
-  const auto scenario = mechsim::host::loadScenario(fs::path(MECHSIM_SOURCE_DIR) / "scenarios" / "rrrur3_trocar.yaml");
-  class Discard final : public mechsim::host::ResultSink {
-    void begin(const std::vector<std::string>&) override {}
-    void row(double, const std::vector<double>&) override {}
-  } sink;
-  double wall = 0.0;
-  for (auto _ : state) {
-    mechsim::host::Diagram d = mechsim::host::Diagram::build(scenario, plugins);
-    const auto t0 = std::chrono::steady_clock::now();
-    mechsim::host::runDiagram(d, sink, {1, {}, {}});
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  }
-  state.counters["rt_factor"] = 5.0 * static_cast<double>(state.iterations()) / wall;
-}
-BENCHMARK(TrocarScenarioRealTimeFactor)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

@@ -211,6 +211,31 @@ TEST(DaeIntegrator, StatisticsArePopulated) {
   EXPECT_GE(s.lastOrder, 1);
   EXPECT_LE(s.lastOrder, 5);
   EXPECT_GT(s.lastStepSize, 0.0);
+  EXPECT_EQ(s.reinitializations, 1);
+  EXPECT_EQ(s.jacobianResidualEvaluations, 2 * s.jacobianEvaluations);  // n = 2 difference quotients each
+  EXPECT_LE(s.linearSolverSetups, s.jacobianEvaluations);
+}
+
+TEST(DaeIntegrator, StatisticsAddUpOverReinitializations) {
+  DaeIntegrator integrator(2, decayResidual, kIds, tightOptions());
+  integrator.reinitialize(0.0, exactDecay(0.0), Eigen::Vector2d(-1.0, 0.0));
+  integrator.advanceTo(1.0);
+  const DaeStatistics first = integrator.statistics();
+  integrator.reinitialize(1.0, exactDecay(1.0), -exactDecay(1.0).cwiseProduct(kIds));
+  EXPECT_EQ(integrator.statistics().steps, first.steps);  // IDAReInit zeroes IDA's own counters
+  integrator.advanceTo(2.0);
+  const DaeStatistics both = integrator.statistics();
+  EXPECT_GT(both.steps, first.steps);
+  EXPECT_GT(both.residualEvaluations, first.residualEvaluations);
+  EXPECT_EQ(both.reinitializations, 2);
+}
+
+TEST(DaeIntegrator, JacobianReuseAcceptsOnlyAFraction) {
+  for (double change : {-0.1, 1.0, std::nan("")}) {
+    DaeOptions options;
+    options.jacobianReuseCjChange = change;
+    EXPECT_THROW(DaeIntegrator(2, decayResidual, kIds, options), InvalidInputError) << change;
+  }
 }
 
 }  // namespace

@@ -90,12 +90,15 @@ TEST(HumanoidInterface, JointVariablesFollowTheSpecTable) {
   // No feedthrough (§12): the state outputs depend on no input of the step.
   for (const char* n : {"pelvis.qw", "pelvis.theta", "left.knee", "left.knee.dot", "pelvis.theta.dot"})
     for (ValueRef r : vars.at(n).dependsOn) EXPECT_NE(vars.at("left.knee.tau").valueRef, r) << n;
-  // The ZYZ rates came after the rest: they are the last three value references, in φ, θ, ψ order,
-  // so every earlier value reference is unchanged (§5: they never change between versions).
+  // Each version appends (§5: value references never change between versions): 1.1 the ZYZ rates
+  // in φ, θ, ψ order, 1.2 fd.jacobian_reuse and the nine solver.* counters after them.
   const auto count = static_cast<ValueRef>(plant.info().variables.size());
-  EXPECT_EQ(vars.at("pelvis.phi.dot").valueRef, count - 3);
-  EXPECT_EQ(vars.at("pelvis.theta.dot").valueRef, count - 2);
-  EXPECT_EQ(vars.at("pelvis.psi.dot").valueRef, count - 1);
+  EXPECT_EQ(vars.at("pelvis.phi.dot").valueRef, count - 13);
+  EXPECT_EQ(vars.at("pelvis.theta.dot").valueRef, count - 12);
+  EXPECT_EQ(vars.at("pelvis.psi.dot").valueRef, count - 11);
+  EXPECT_EQ(vars.at("fd.jacobian_reuse").valueRef, count - 10);
+  EXPECT_EQ(vars.at("solver.steps").valueRef, count - 9);
+  EXPECT_EQ(vars.at("solver.reinitializations").valueRef, count - 1);
 }
 
 TEST(HumanoidInterface, MechanismCoordinatesFollowTheSpecOrder) {

@@ -5,8 +5,9 @@
 //   F(t, y, y') = 0,  y = (q, v, λ, μ): q and v differential, the multipliers λ, μ algebraic.
 //
 // IDA's local error test is applied to the differential components only (the multipliers of an
-// index-2 system are not smooth enough for it to be meaningful). Every IDA failure becomes a
-// DaeError whose message says what failed and at which time.
+// index-2 system are not smooth enough for it to be meaningful). The Newton systems are solved by
+// dense LU (Eigen's by default, eigen_dense_lu.hpp). Every IDA failure becomes a DaeError whose
+// message says what failed and at which time.
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
@@ -41,6 +42,12 @@ using DaeResidualFunction = std::function<void(double t, ConstVectorRef y, Const
 using DaeJacobianFunction =
     std::function<void(double t, double cj, ConstVectorRef y, ConstVectorRef yp, Eigen::MatrixXd& J)>;
 
+// Which factorisation solves IDA's Newton systems (both dense LU with partial pivoting).
+enum class DaeLinearSolver {
+  eigenDense,     // Eigen's PartialPivLU (eigen_dense_lu.hpp): blocked, several times faster
+  sundialsDense,  // SUNDIALS' SUNLinSol_Dense: the reference, kept for side-by-side benchmarks
+};
+
 struct DaeOptions {
   double relativeTolerance = 1e-8;
   double absoluteTolerance = 1e-10;      // scalar, used unless the vector below is set
@@ -51,17 +58,33 @@ struct DaeOptions {
   double initialStepSize = 0.0;          // 0: IDA's own estimate
   int maxOrder = 5;                      // BDF order limit (1..5)
   long maxStepsPerCall = 50000;          // IDA steps allowed between two communication points
+  DaeLinearSolver linearSolver = DaeLinearSolver::eigenDense;
+  // IDASetDeltaCjLSetup: IDA re-forms and re-factors the Newton matrix J = F_y + cj F_y' only when
+  // cj = α/h has moved by more than this fraction since the last factorisation. The default is
+  // IDA's own 0.25. Under a held input that changes every communication step it re-forms J several
+  // times per step (h breathes around each jump); the plants use 0.9 (their `jacobian_reuse`
+  // parameter): the modified Newton iteration, with IDA's cj-ratio scaling of the correction,
+  // converges with the older matrix, and a convergence failure still forces a fresh one. Measured on
+  // the rus6 tracking scenario: 1.02 IDA steps and 0.001 Jacobians per communication step instead of
+  // 9.9 and 4.7 (README, "Forward-dynamics speed"). Must lie in [0, 1).
+  double jacobianReuseCjChange = 0.25;
 };
 
+// IDA's counters, summed over re-initialisations (IDAReInit resets IDA's own).
 struct DaeStatistics {
-  long steps = 0;
-  long residualEvaluations = 0;
-  long jacobianEvaluations = 0;
-  long errorTestFailures = 0;
-  long nonlinearIterations = 0;
-  long nonlinearConvergenceFailures = 0;
+  long steps = 0;                           // accepted BDF steps
+  long residualEvaluations = 0;             // calls of F for the Newton iteration
+  long jacobianResidualEvaluations = 0;     // calls of F for difference-quotient Jacobians
+  long jacobianEvaluations = 0;             // Jacobians formed (analytic or difference quotients)
+  long linearSolverSetups = 0;              // LU factorisations of the Newton matrix
+  long nonlinearIterations = 0;             // Newton iterations
+  long errorTestFailures = 0;               // steps rejected by the local error test
+  long nonlinearConvergenceFailures = 0;    // steps rejected because Newton did not converge
+  long reinitializations = 0;               // restarts from new initial values (reinitialize)
   int lastOrder = 0;
   double lastStepSize = 0.0;
+
+  DaeStatistics& operator+=(const DaeStatistics& other);
 };
 
 class DaeIntegrator {
@@ -91,11 +114,14 @@ class DaeIntegrator {
   const Eigen::VectorXd& yp() const noexcept { return yp_; }
   int size() const noexcept { return n_; }
   DaeStatistics statistics() const;
+  const DaeOptions& options() const noexcept { return options_; }
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int n_;
+  DaeOptions options_;
+  DaeStatistics earlierRuns_;  // counters of the IDA runs before the last reinitialize
   double t_ = 0.0;
   Eigen::VectorXd y_, yp_;
 };

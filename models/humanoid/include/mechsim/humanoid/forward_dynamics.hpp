@@ -24,6 +24,7 @@ struct ForwardDynamicsOptions {
   double stepTime = 0.5;              // contact.step_time
   Side firstStance = Side::left;      // contact.first_stance
   double initialStepSize = 1e-5;      // s; IDA's own first guess can be ~1e-11 s (singular Newton matrix)
+  double jacobianReuseCjChange = 0.25;  // fd.jacobian_reuse (core::DaeOptions; the plant's default is 0.9)
 };
 
 // What happened at a support exchange (spec §11.4 item 6).
@@ -46,7 +47,7 @@ class HumanoidForwardDynamics {
   // projected in the kinetic metric onto J_c ν = 0 as at a support exchange. initialProjection()
   // says how far the given state was from consistent.
   void initialize(double t0, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& u);
-  // Holds u from now on (re-initialises from consistent values: u may jump).
+  // Holds u from now on. IDA continues: a held input only changes the residual.
   void setInput(const Eigen::VectorXd& u);
   // u(t) evaluated inside the residual (for inverse → forward round trips); replaces the held u.
   void setInputFunction(InputFunction f);
@@ -73,8 +74,9 @@ class HumanoidForwardDynamics {
   double energy() const;
   core::DaeStatistics statistics() const;
 
-  // Full state for save/restore: time, the stance and weld target, the impact history, y and y'
-  // (bit-identical resume).
+  // Full state for save/restore: time, the stance and weld target, the impact history, y and y'.
+  // Both the saving and the restored run restart IDA from consistent values at their next
+  // advanceTo, so the two continue bit-identically.
   std::vector<double> saveState() const;
   void restoreState(const std::vector<double>& state);
 
@@ -97,6 +99,10 @@ class HumanoidForwardDynamics {
   ImpactReport initialProjection_;
   double initialPositionCorrection_ = 0.0;
   mutable core::TreeData data_;
+  // Restart IDA from consistent values of (q, ν) under the input held at the next advanceTo: after
+  // a support exchange (the input about to come is that of the new support), saveState and
+  // restoreState. Otherwise IDA continues across input changes.
+  mutable bool restartPending_ = false;
 };
 
 }  // namespace mechsim::humanoid

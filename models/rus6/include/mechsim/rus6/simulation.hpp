@@ -32,6 +32,7 @@ struct SimulationOptions {
   // First step after a (re)start. IDA's own estimate from the tight tolerances is ~1e-20 s, where
   // the index-2 Newton iteration cannot converge.
   double initialStepSize = 1e-5;
+  double jacobianReuseCjChange = 0.25;  // core::DaeOptions::jacobianReuseCjChange (the plant uses 0.9)
 };
 
 struct Monitor {

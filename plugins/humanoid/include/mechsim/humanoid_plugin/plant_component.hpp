@@ -18,6 +18,7 @@
 #include "mechsim/humanoid/forward_dynamics.hpp"
 #include "mechsim/humanoid_plugin/humanoid_component.hpp"
 #include "mechsim/humanoid_plugin/joint_variables.hpp"
+#include "mechsim/sdk/solver_statistics.hpp"
 
 namespace mechsim::humanoid_plugin {
 
@@ -40,6 +41,7 @@ class PlantComponent final : public HumanoidComponent {
   Eigen::VectorXd torques() const;
 
   double rtol_ = 1e-8, atol_ = 1e-10, contactMode_ = 0, stepTime_ = 0.5, firstStance_ = 0;
+  double jacobianReuse_ = sdk::kPlantJacobianReuse;
   std::array<double, humanoid::kJoints> tau_{};
   FrameVariables initPelvis_;
   JointVariables init_;
@@ -57,6 +59,7 @@ class PlantComponent final : public HumanoidComponent {
   std::unique_ptr<humanoid::HumanoidForwardDynamics> fd_;
   std::unique_ptr<core::TreeData> data_;
   double t0_ = 0.0;
+  sdk::SolverStatistics solver_;
 };
 
 }  // namespace mechsim::humanoid_plugin

@@ -13,6 +13,8 @@
 
 namespace mechsim::sdk {
 
+struct SolverStatistics;
+
 class ComponentBase : public Component {
  public:
   ComponentBase(std::string kind, std::string description);
@@ -41,6 +43,8 @@ class ComponentBase : public Component {
   ValueRef addLocal(const std::string& name, double* storage, const std::string& unit,
                     const std::string& description);
   void addPort(const std::string& name, Causality causality, std::vector<ValueRef> elements);
+  // Declares IDA's counters as the locals solver.steps, solver.jacobian_evaluations, ...
+  void declareSolverStatistics(SolverStatistics& statistics);
   // Every input the component has declared so far (for outputs that depend on all of them).
   std::vector<ValueRef> allInputs() const;
   void setFixedStepSize() { info_.canHandleVariableStepSize = false; }

@@ -1,0 +1,54 @@
+// Real-time factor of every shipped plant scenario (1 ms communication step, the whole horizon, one
+// thread) through the host, with the plants' IDA counters per communication step as counters
+// (solver.* locals: steps, residual and Jacobian evaluations, LU factorisations, Newton iterations,
+// failures, re-initialisations). rtf = simulated time / wall time (> 1 is faster than real time).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "mechsim/host/diagram.hpp"
+#include "mechsim/host/master.hpp"
+#include "mechsim/host/result_sink.hpp"
+#include "mechsim/host/scenario.hpp"
+#include "mechsim/host/solver_summary.hpp"
+
+namespace {
+
+namespace host = mechsim::host;
+
+class NullSink final : public host::ResultSink {
+ public:
+  void begin(const std::vector<std::string>&) override {}
+  void row(double, const std::vector<double>&) override {}
+};
+
+void runScenario(benchmark::State& state, const char* file) {
+  static const host::PluginRegistry plugins({std::filesystem::path(MECHSIM_BUILD_PLUGIN_DIR)});
+  const host::Scenario scenario = host::loadScenario(std::filesystem::path(MECHSIM_SOURCE_DIR) / "scenarios" / file);
+  const double simulated = scenario.experiment.stop - scenario.experiment.start;
+  double wall = 0.0;
+  for (auto _ : state) {
+    host::Diagram d = host::Diagram::build(scenario, plugins);
+    NullSink sink;
+    host::RunOptions options;
+    options.threads = 1;
+    const auto t0 = std::chrono::steady_clock::now();
+    host::runDiagram(d, sink, options);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (const host::SolverCounters& c : host::solverCounters(d))
+      for (const auto& [name, perStep] : c.perStep) state.counters[c.component + "." + name] = perStep;
+  }
+  state.counters["rtf"] = simulated * static_cast<double>(state.iterations()) / wall;
+}
+
+void BM_Rus6Tracking(benchmark::State& state) { runScenario(state, "rus6_tracking.yaml"); }
+void BM_Rrrur3Trocar(benchmark::State& state) { runScenario(state, "rrrur3_trocar.yaml"); }
+void BM_Rrrur3StaticHold(benchmark::State& state) { runScenario(state, "rrrur3_static_hold.yaml"); }
+void BM_HumanoidWalk(benchmark::State& state) { runScenario(state, "humanoid_walk.yaml"); }
+BENCHMARK(BM_Rus6Tracking)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(BM_Rrrur3Trocar)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(BM_Rrrur3StaticHold)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(BM_HumanoidWalk)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+
+}  // namespace
