@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "mechsim/test/horizon.hpp"
 #include "scenario_csv.hpp"
+#include "walk_loop.hpp"
 
 namespace mechsim::test {
 namespace {
@@ -85,7 +88,115 @@ TEST(HumanoidThesisScenario, RunsAndPlotsTheThesisFigures) {
 namespace mechsim::test {
 namespace {
 
-TEST(HumanoidWalkScenario, TracksTheBalancedGaitWithTheZmpInsideTheSole) {
+// Mean |first| and |second| difference per row of the columns, leaving out every difference that
+// spans an exchange row (a row whose stance differs from the row before).
+struct Differences {
+  double first = 0.0, second = 0.0;
+  double ratio() const { return second / first; }
+};
+
+Differences meanDifferences(const std::vector<std::vector<double>>& columns, const std::vector<bool>& exchange) {
+  double s1 = 0.0, s2 = 0.0;
+  std::size_t n1 = 0, n2 = 0;
+  for (const std::vector<double>& x : columns)
+    for (std::size_t i = 1; i < x.size(); ++i) {
+      if (exchange[i]) continue;
+      s1 += std::abs(x[i] - x[i - 1]);
+      ++n1;
+      if (i + 1 == x.size() || exchange[i + 1]) continue;
+      s2 += std::abs(x[i + 1] - 2.0 * x[i] + x[i - 1]);
+      ++n2;
+    }
+  return {s1 / static_cast<double>(n1), s2 / static_cast<double>(n2)};
+}
+
+// Issue 11: no chatter. The walk's closed-loop torques id.tau, per 1 ms row, against the law of
+// walk_loop.hpp and against the torques of the planned motion alone (the same inverse dynamics on
+// the reference, open loop).
+void expectTorquesWithoutChatter(const Results& r) {
+  const auto t = r.values("time [s]"), leftStance = r.values("plant.left.stance [1]");
+  std::vector<bool> exchange(t.size(), false);
+  std::vector<std::size_t> exchangeRows;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (leftStance[i] != leftStance[i - 1]) {
+      exchange[i] = true;
+      exchangeRows.push_back(i);
+    }
+  // The plant switches the support where the gait does, at 0.5 s and 1 s (rows 500 and 1000).
+  ASSERT_EQ(exchangeRows.size(), kSanitizedBuild ? 1u : 2u);
+  for (std::size_t k = 0; k < exchangeRows.size(); ++k) EXPECT_EQ(exchangeRows[k], 500 * (k + 1));
+  std::vector<std::string> joints;
+  std::vector<std::vector<double>> closed, planned, correction;
+  for (const std::string& header : r.header)
+    if (header.rfind("id.", 0) == 0 && header.find(".tau [") != std::string::npos) {
+      joints.push_back(header.substr(3, header.find(".tau [") - 3));
+      closed.push_back(r.values(header));
+    }
+  ASSERT_EQ(joints.size(), std::size_t(humanoid::kJoints));  // in the model's joint order
+  planned.assign(joints.size(), std::vector<double>(t.size()));
+  const humanoid::HumanoidModel model;
+  WalkLaw law(model);
+  const PdGains gains{400.0, 40.0};  // the scenario's pd
+  double worstLaw = 0.0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    Eigen::VectorXd q(humanoid::kNq), v(humanoid::kNv);
+    const char* pose[] = {"qw [1]", "qx [1]", "qy [1]", "qz [1]", "x [m]", "y [m]", "z [m]"};
+    const char* twist[] = {"wx [rad/s]", "wy [rad/s]", "wz [rad/s]", "vx [m/s]", "vy [m/s]", "vz [m/s]"};
+    for (int k = 0; k < 7; ++k) q[k] = r.rows[i][r.column(std::string("plant.pelvis.") + pose[k])];
+    for (int k = 0; k < 6; ++k) v[k] = r.rows[i][r.column(std::string("plant.pelvis.") + twist[k])];
+    for (int j = 0; j < humanoid::kJoints; ++j) {
+      const std::string& name = joints[static_cast<std::size_t>(j)];
+      q[7 + j] = r.rows[i][r.column("plant." + name + " [rad]")];
+      v[6 + j] = r.rows[i][r.column("plant." + name + ".dot [rad/s]")];
+    }
+    const humanoid::Side stance = leftStance[i] > 0.5 ? humanoid::Side::left : humanoid::Side::right;
+    const Eigen::VectorXd tau = law.command(t[i], gains, q, v, stance), plan = law.planned(t[i]);
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      worstLaw = std::max(worstLaw, std::abs(tau[static_cast<Eigen::Index>(j)] - closed[j][i]));
+      planned[j][i] = plan[static_cast<Eigen::Index>(j)];
+    }
+  }
+  // Every row's torques are the law on the plant's state of the same row: the exchange feeds the
+  // state through the PD and the inverse dynamics to the plant without a step's delay, and nothing
+  // else (no ν̇ or λ of the held torques) is fed back. 1e-9 N.m: the same computation, the pelvis
+  // quaternion through the CSV (measured 7e-12).
+  EXPECT_LT(worstLaw, 1e-9);
+  correction = closed;
+  for (std::size_t j = 0; j < closed.size(); ++j)
+    for (std::size_t i = 0; i < t.size(); ++i) correction[j][i] -= planned[j][i];
+  // At each exchange the torques jump (the weld moves to the other foot, the pendulum acceleration
+  // switches; ~810 N.m summed over the joints): it is the planned motion's jump, within 5 %
+  // (measured 0.7 %; the rest is the PD's answer to the landing).
+  for (std::size_t i : exchangeRows) {
+    double jumpClosed = 0.0, jumpPlanned = 0.0;
+    for (std::size_t j = 0; j < closed.size(); ++j) {
+      jumpClosed += std::abs(closed[j][i] - closed[j][i - 1]);
+      jumpPlanned += std::abs(planned[j][i] - planned[j][i - 1]);
+    }
+    EXPECT_NEAR(jumpClosed, jumpPlanned, 0.05 * jumpPlanned) << t[i];
+  }
+  // Between the exchanges, for a smooth torque of angular frequency w, |d2| / |d1| ~ w h. The planned
+  // torques give 0.019 (w ~ 19 rad/s, the content of the 0.5 s steps); a one-step oscillation, a
+  // mode z = -g of the loop, gives 1 + g. 0.05 allows w up to 50 rad/s (2.5 times the PD's 20 rad/s)
+  // and fails for an alternating part of more than ~0.6 mN.m per joint on top of the measured
+  // 0.0014 N.m/ms2 and 0.070 N.m/ms. (Counting the two exchange rows, the two jumps alone make the
+  // ratio 0.78: one jump counts once in d1 and twice in d2.)
+  const Differences dc = meanDifferences(closed, exchange), dp = meanDifferences(planned, exchange),
+                    dd = meanDifferences(correction, exchange);
+  EXPECT_LT(dc.ratio(), 0.05);
+  // The loop changes the torques no faster than the planned motion does: mean |d1| within 5 % of the
+  // planned torques' (measured 0.8 %, 1.2 % over the sanitizers' 0.6 s).
+  EXPECT_NEAR(dc.first, dp.first, 0.05 * dp.first);
+  // The PD's correction itself (2 % of the torques' d1) is no oscillation either: 0.1 against the
+  // measured 0.034 (its transients after t0 and the landings, w ~ 20-35 rad/s); kd = 900 in the
+  // scenario (one-step gain -0.9) makes it 0.23.
+  EXPECT_LT(dd.ratio(), 0.1);
+  std::printf("walk torques between the exchanges: mean |d1| %.4f N.m (planned %.4f), mean |d2| %.2e N.m, "
+              "|d2|/|d1| %.4f (planned %.4f, PD correction %.4f); |id.tau - law on the row's state| <= %.1e N.m\n",
+              dc.first, dp.first, dc.second, dc.ratio(), dp.ratio(), dd.ratio(), worstLaw);
+}
+
+TEST(HumanoidWalkScenario, TracksTheBalancedGaitWithTheZmpInsideTheSoleAndSmoothTorques) {
   const fs::path dir = kWork / "walk";
   // Both steps, or under the sanitizers the first one and the support exchange at 0.5 s (horizon.hpp).
   const std::string stop = kSanitizedBuild ? " --stop 0.6" : "";
@@ -138,6 +249,7 @@ TEST(HumanoidWalkScenario, TracksTheBalancedGaitWithTheZmpInsideTheSole) {
   std::printf("walk: smallest ZMP margin to the default sole's edge %.3e m at t = %.3f s; |plant - id| ZMP <= %.1e m\n",
               worstMargin, worstAt, worstGap);
   std::printf("walk: worst joint tracking error %.3e rad\n", worst);
+  expectTorquesWithoutChatter(r);
 }
 
 }  // namespace
