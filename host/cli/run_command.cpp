@@ -58,8 +58,9 @@ int runCommand(const std::vector<std::string>& argv) {
   host::CsvWriter csv(results);
   options.progress = progressBar();
   options.warning = [](const std::string& w) { std::cerr << "mechsim run: warning: " << w << "\n"; };
+  host::RunStatistics statistics;
   try {
-    host::runDiagram(diagram, csv, options);
+    statistics = host::runDiagram(diagram, csv, options);
   } catch (const std::exception&) {
     if (options.progress) std::cerr << "\n";  // end the progress line
     std::cerr << "mechsim run: results up to the failure are in " << results.string() << "\n";
@@ -67,6 +68,9 @@ int runCommand(const std::vector<std::string>& argv) {
   }
   std::cerr << "mechsim run: " << diagram.instances().size() << " components, " << diagram.recorded().size()
             << " recorded variables, results in " << results.string() << "\n";
+  if (options.threads > 1)
+    std::cerr << "mechsim run: " << diagram.islands().size() << " independent part(s); " << statistics.parallelSteps
+              << " of " << statistics.steps << " steps on more than one thread\n";
   return 0;
 }
 

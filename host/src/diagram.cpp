@@ -218,6 +218,7 @@ Diagram Diagram::build(const Scenario& scenario, const PluginRegistry& plugins) 
     infos.push_back(&in.component->info());
   }
   d.plan_ = planExchange(names, infos, d.links_);
+  d.islands_ = findIslands(d.instances_.size(), d.links_, d.plan_.step);
   return d;
 }
 

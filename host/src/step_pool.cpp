@@ -4,21 +4,34 @@ namespace mechsim::host {
 
 namespace {
 
-// Spins (yielding) until `ready` holds or kSpin has passed; returns whether it holds.
+void pause() noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
+// Spins until `ready` holds (returns true) or kSpin has passed (returns false); see the header.
 template <class Ready>
 bool spinUntil(Ready ready) {
-  const auto deadline = std::chrono::steady_clock::now() + StepPool::kSpin;
-  while (!ready()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::yield();
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  for (unsigned n = 1;; ++n) {
+    if (ready()) return true;
+    pause();
+    if (n % 64 != 0) continue;  // the clock is read every few microseconds only
+    const auto spent = Clock::now() - start;
+    if (spent > StepPool::kSpin) return false;
+    if (spent > StepPool::kPauseSpin) std::this_thread::yield();
   }
-  return true;
 }
 
 }  // namespace
 
 StepPool::StepPool(unsigned threads) {
-  for (unsigned i = 1; i < threads; ++i) workers_.emplace_back([this] { work(); });
+  for (unsigned j = 1; j < threads; ++j) workers_.push_back(std::make_unique<Worker>());
+  for (unsigned j = 1; j < threads; ++j) workers_[j - 1]->thread = std::thread([this, j] { work(j); });
 }
 
 StepPool::~StepPool() {
@@ -27,60 +40,63 @@ StepPool::~StepPool() {
     stopping_ = true;
   }
   wake_.notify_all();
-  for (auto& w : workers_) w.join();
+  for (auto& w : workers_) w->thread.join();
 }
 
-// Takes indices until none is left. Tasks are coarse (a component's doStep), so a mutex per index
-// costs nothing measurable and keeps the hand-out simple.
-void StepPool::drain() {
-  std::unique_lock<std::mutex> lock(mutex_);
-  while (next_ < count_) {
-    const std::size_t i = next_++;
-    const auto* task = task_;
-    lock.unlock();
-    (*task)(i);
-    lock.lock();
-    if (++done_ == count_) finished_.notify_one();
+void StepPool::start(const std::function<void(unsigned)>& task) {
+  task_ = &task;
+  ++batch_;
+  resting_.store(false, std::memory_order_relaxed);
+  bool asleep = false;
+  for (auto& w : workers_) {
+    w->ticket.store(batch_ << 2);  // seq_cst: pairs with the worker's store of `sleeping`
+    asleep = asleep || w->sleeping.load();
+  }
+  if (asleep) {
+    { std::lock_guard<std::mutex> lock(mutex_); }  // a worker between its check and its wait gets the notify
+    wake_.notify_all();
   }
 }
 
-void StepPool::run(std::size_t count, const std::function<void(std::size_t)>& task) {
-  if (workers_.empty() || count <= 1) {
-    for (std::size_t i = 0; i < count; ++i) task(i);
-    return;
-  }
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    task_ = &task;
-    count_ = count;
-    next_ = 0;
-    done_ = 0;
-    ++batch_;
-  }
-  wake_.notify_all();
-  drain();
-  const auto allDone = [this, count] { return done_ == count; };
-  std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
-  if (!spinUntil(allDone)) {
-    lock.lock();
-    finished_.wait(lock, allDone);
-  } else {
-    lock.lock();
-  }
-  count_ = 0;  // a worker waking late finds nothing to take
-}
-
-void StepPool::work() {
-  std::uint64_t seen = 0;
-  const auto released = [&] { return stopping_.load() || batch_ != seen; };
-  for (;;) {
-    if (!spinUntil(released)) {
+void StepPool::finish() {
+  for (auto& w : workers_) {
+    std::uint64_t open = batch_ << 2;
+    if (w->ticket.compare_exchange_strong(open, open | kClosed)) continue;  // it never began
+    const auto finished = [&] { return w->done.load(std::memory_order_acquire) == batch_; };
+    if (!spinUntil(finished)) {
       std::unique_lock<std::mutex> lock(mutex_);
+      finished_.wait(lock, finished);
+    }
+  }
+}
+
+void StepPool::run(const std::function<void(unsigned)>& task) {
+  start(task);
+  task(0);
+  finish();
+}
+
+void StepPool::work(unsigned j) {
+  Worker& me = *workers_[j - 1];
+  std::uint64_t seen = 0;
+  const auto released = [&] { return stopping_.load() || me.ticket.load(std::memory_order_acquire) >> 2 != seen; };
+  for (;;) {
+    if (!spinUntil([&] { return released() || resting_.load(std::memory_order_relaxed); }) || !released()) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      me.sleeping = true;  // seq_cst: the caller reads it after publishing a ticket
       wake_.wait(lock, released);
+      me.sleeping = false;
     }
     if (stopping_) return;
-    seen = batch_;
-    drain();
+    std::uint64_t open = me.ticket.load() & ~std::uint64_t{3};
+    seen = open >> 2;
+    if (!me.ticket.compare_exchange_strong(open, open | kJoined)) continue;  // closed: the caller took over
+    (*task_)(j);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);  // the caller may be about to wait on finished_
+      me.done.store(seen, std::memory_order_release);
+    }
+    finished_.notify_all();
   }
 }
 

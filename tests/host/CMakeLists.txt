@@ -5,14 +5,20 @@ set(MECHSIM_HOST_BROKEN_DIR ${CMAKE_BINARY_DIR}/tests/host/broken-plugins CACHE 
 add_subdirectory(fixtures)
 
 set(sources plugin_loader_test.cpp scenario_errors_test.cpp scenario_parameters_test.cpp master_test.cpp
-  step_pool_test.cpp plot_test.cpp cli_test.cpp)
+  islands_test.cpp island_partition_test.cpp thread_choice_test.cpp step_pool_test.cpp plot_test.cpp cli_test.cpp)
 if(TARGET mechsim_plugin_blocks)
   list(APPEND sources blocks_scenario_test.cpp)
+endif()
+if(TARGET mechsim_plugin_blocks AND TARGET mechsim_plugin_rus6)
+  list(APPEND sources rus6_loops_test.cpp)
 endif()
 mechsim_add_gtest(NAME host_tests SOURCES ${sources} LINK mechsim::host)
 add_dependencies(host_tests mechsim_host_fixtures mechsim)
 if(TARGET mechsim_plugin_blocks)
   add_dependencies(host_tests mechsim_plugin_blocks)
+endif()
+if(TARGET mechsim_plugin_blocks AND TARGET mechsim_plugin_rus6)
+  add_dependencies(host_tests mechsim_plugin_rus6)
 endif()
 target_include_directories(host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(host_tests PRIVATE

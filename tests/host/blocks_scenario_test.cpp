@@ -19,7 +19,7 @@ MemorySink runDemo(unsigned threads) {
   static const PluginRegistry plugins({fs::path(MECHSIM_BUILD_PLUGIN_DIR)});
   Diagram d = Diagram::build(loadScenario(kDemo), plugins);
   MemorySink sink;
-  runDiagram(d, sink, {threads, {}, {}});
+  runDiagram(d, sink, onThreads(threads));
   return sink;
 }
 

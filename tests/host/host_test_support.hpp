@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mechsim/host/master.hpp"
 #include "mechsim/host/plugin_loader.hpp"
 #include "mechsim/host/result_sink.hpp"
 
@@ -70,6 +71,15 @@ inline CommandResult runMechsim(const std::string& args, const std::string& env 
   for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+// Runs on `threads` threads in every step (not only where the master finds that it pays), so tests
+// of thread-count independence exercise the parallel path.
+inline RunOptions onThreads(unsigned threads) {
+  RunOptions options;
+  options.threads = threads;
+  options.adaptive = false;
+  return options;
 }
 
 // Keeps every row in memory.

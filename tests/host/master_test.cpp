@@ -21,7 +21,7 @@ using ::testing::HasSubstr;
 MemorySink run(const std::string& yaml, unsigned threads = 1) {
   Diagram d = Diagram::build(parseScenario(yaml, "master.yaml"), fixturePlugins());
   MemorySink sink;
-  runDiagram(d, sink, {threads, {}, {}});
+  runDiagram(d, sink, onThreads(threads));
   return sink;
 }
 
@@ -98,7 +98,7 @@ TEST(Master, ComponentFailureStopsTheRunNamingComponentCallAndTime) {
   Diagram d = Diagram::build(parseScenario(kFailing, "fail.yaml"), fixturePlugins());
   MemorySink sink;
   try {
-    runDiagram(d, sink, {2, {}, {}});
+    runDiagram(d, sink, onThreads(2));
     FAIL() << "the run did not fail";
   } catch (const HostError& e) {
     EXPECT_THAT(e.what(), HasSubstr("component 'f' (kind fixture.fail_at): doStep at t = 0.5 s (h = 0.125 s) "
@@ -118,7 +118,7 @@ TEST(Master, CsvKeepsEveryRowBeforeTheFailure) {
   Diagram d = Diagram::build(parseScenario(kFailing, "fail.yaml"), fixturePlugins());
   {
     CsvWriter writer(csv);
-    EXPECT_THROW(runDiagram(d, writer, {1, {}, {}}), HostError);
+    EXPECT_THROW(runDiagram(d, writer, onThreads(1)), HostError);
     // Read while the writer is still open: rows must already be on disk (flushed per row).
     const auto lines = readLines(csv);
     ASSERT_EQ(lines.size(), 6u);
@@ -128,8 +128,9 @@ TEST(Master, CsvKeepsEveryRowBeforeTheFailure) {
   }
 }
 
-// Two busy components, a loop and a feedforward chain: every row bit for bit equal on 1, 2 and 3
-// threads.
+// Three islands (a feedforward chain through two busy components, a loop, a lone busy component):
+// every row bit for bit equal on 1, 2 and 3 threads, stepped in parallel in every step, and when
+// the master chooses per step.
 TEST(Master, ResultsAreBitIdenticalOnOneAndTwoThreads) {
   const std::string yaml =
       "experiment: {stop: 1, step: 0.01}\n"
@@ -139,22 +140,73 @@ TEST(Master, ResultsAreBitIdenticalOnOneAndTwoThreads) {
       "  - {name: b2, kind: fixture.busy, parameters: {work: 300}}\n"
       "  - {name: g, kind: fixture.gain, parameters: {k: 0.9}}\n"
       "  - {name: x, kind: fixture.integrator, parameters: {x0: 0.1}}\n"
-      "connections: [src.y0 -> b1.u, b1.y -> b2.u, x.x -> g.u0, g.y0 -> x.u, src.y1 -> g.u1]\n";
+      "  - {name: b3, kind: fixture.busy, parameters: {work: 100, u: 0.3}}\n"
+      "connections: [src.y0 -> b1.u, b1.y -> b2.u, x.x -> g.u0, g.y0 -> x.u]\n";
   const MemorySink one = run(yaml, 1);
-  for (unsigned threads : {2u, 3u}) {
-    const MemorySink many = run(yaml, threads);
+  const auto same = [&](const MemorySink& many, const std::string& how) {
     ASSERT_EQ(one.rows.size(), many.rows.size());
     EXPECT_EQ(one.times, many.times);
     for (std::size_t k = 0; k < one.rows.size(); ++k)
       ASSERT_EQ(std::memcmp(one.rows[k].data(), many.rows[k].data(), one.rows[k].size() * sizeof(double)), 0)
-          << "row " << k << " differs on " << threads << " threads";
+          << "row " << k << " differs on " << how;
+  };
+  for (unsigned threads : {2u, 3u}) same(run(yaml, threads), std::to_string(threads) + " threads");
+  Diagram d = Diagram::build(parseScenario(yaml, "master.yaml"), fixturePlugins());
+  MemorySink adaptive;
+  runDiagram(d, adaptive, RunOptions{});
+  same(adaptive, "2 threads, chosen per step");
+}
+
+// Every step ran on two threads when asked to, none on one; component times are measured on request.
+TEST(Master, StatisticsCountParallelStepsAndComponentTimes) {
+  const std::string yaml =
+      "experiment: {stop: 20, step: 1}\n"
+      "components:\n"
+      "  - {name: light, kind: fixture.busy, parameters: {work: 10}}\n"
+      "  - {name: heavy, kind: fixture.busy, parameters: {work: 100000}}\n";
+  const auto statistics = [&](RunOptions options) {
+    Diagram d = Diagram::build(parseScenario(yaml, "master.yaml"), fixturePlugins());
+    MemorySink sink;
+    return runDiagram(d, sink, options);
+  };
+  const RunStatistics two = statistics(onThreads(2));
+  EXPECT_EQ(two.steps, 20u);
+  EXPECT_EQ(two.parallelSteps, 20u);
+  EXPECT_TRUE(two.componentSeconds.empty());
+  RunOptions timed = onThreads(1);
+  timed.timeComponents = true;
+  const RunStatistics one = statistics(timed);
+  EXPECT_EQ(one.parallelSteps, 0u);
+  ASSERT_EQ(one.componentSeconds.size(), 2u);
+  // 10^4 times the work: the heavy one takes longer by far more than any clock or scheduling noise.
+  EXPECT_GT(one.componentSeconds[1], 10.0 * one.componentSeconds[0]);
+}
+
+// Two islands failing in the same step: the error names the first island's component on any
+// number of threads.
+TEST(Master, SimultaneousFailuresReportTheFirstIsland) {
+  const std::string yaml =
+      "experiment: {stop: 2, step: 0.125}\n"
+      "components:\n"
+      "  - {name: f1, kind: fixture.fail_at, parameters: {fail_time: 0.5}}\n"
+      "  - {name: f2, kind: fixture.fail_at, parameters: {fail_time: 0.5}}\n";
+  for (unsigned threads : {1u, 2u}) {
+    Diagram d = Diagram::build(parseScenario(yaml, "fail2.yaml"), fixturePlugins());
+    MemorySink sink;
+    try {
+      runDiagram(d, sink, onThreads(threads));
+      FAIL() << "the run did not fail";
+    } catch (const HostError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("component 'f1' (kind fixture.fail_at): doStep at t = 0.5 s")) << threads;
+    }
+    EXPECT_EQ(sink.rows.size(), 5u) << threads;
   }
 }
 
 TEST(Master, ZeroThreadsIsRefused) {
   Diagram d = Diagram::build(parseScenario(kFailing, "fail.yaml"), fixturePlugins());
   MemorySink sink;
-  EXPECT_THROW(runDiagram(d, sink, {0, {}, {}}), HostError);
+  EXPECT_THROW(runDiagram(d, sink, onThreads(0)), HostError);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ using ::testing::HasSubstr;
 MemorySink run(Scenario s) {
   Diagram d = Diagram::build(s, fixturePlugins());
   MemorySink sink;
-  runDiagram(d, sink, {1, {}, {}});
+  runDiagram(d, sink, onThreads(1));
   return sink;
 }
 

@@ -1,10 +1,16 @@
 // Master benchmarks with the host fixture plugin:
 //  - MasterOverhead/N: N trivial components (explicit-Euler integrators in a ring, one scalar
 //    connection each, every output recorded) on one thread; reports time per step per component.
-//  - TwoThreadSpeedup: two independent fixture.busy components of equal cost, run on 1 and on 2
-//    threads in every iteration; reports both times and their ratio (aim >= 1.7).
+//  - TwoThreadSpeedup/W: two independent fixture.busy components of equal cost (W logistic-map
+//    iterations per step: W = 3000 is about 10 us on this machine kind, 30000 about 100 us), run on
+//    1 and on 2 threads in every iteration; reports both times, their ratio (aim >= 1.6 from tens of
+//    microseconds per step up) and the fraction of steps the master ran on 2 threads. W = 30 (0.1 us)
+//    is too small to gain: there the ratio shows that the master does not lose by having 2 threads.
+//  - TwoLoopsSpeedup/W: the same with two closed loops (busy "plant" -> feedthrough gain -> plant),
+//    the shape of two control loops side by side, with their exchange in each step.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 
@@ -27,6 +33,12 @@ const PluginRegistry& plugins() {
   return registry;
 }
 
+RunOptions threads(unsigned n) {
+  RunOptions options;
+  options.threads = n;
+  return options;
+}
+
 std::string ring(int n, int steps) {
   std::string yaml = "experiment: {stop: " + std::to_string(steps) + ", step: 1}\ncomponents:\n";
   for (int i = 0; i < n; ++i) yaml += "  - {name: i" + std::to_string(i) + ", kind: fixture.integrator}\n";
@@ -44,7 +56,7 @@ void MasterOverhead(benchmark::State& state) {
     state.PauseTiming();
     Diagram d = Diagram::build(scenario, plugins());
     state.ResumeTiming();
-    runDiagram(d, sink, {1, {}, {}});
+    runDiagram(d, sink, threads(1));
   }
   state.counters["per_step_per_component"] =
       benchmark::Counter(static_cast<double>(kSteps) * n, benchmark::Counter::kIsIterationInvariantRate |
@@ -52,32 +64,53 @@ void MasterOverhead(benchmark::State& state) {
 }
 BENCHMARK(MasterOverhead)->Arg(1)->Arg(8)->Arg(64)->Unit(benchmark::kMillisecond);
 
-double seconds(const Scenario& scenario, unsigned threads) {
+// Enough steps for about 30 ms on one thread, at least 200.
+int stepsFor(long work) { return static_cast<int>(std::clamp(3000000L / std::max(work, 1L), 200L, 100000L)); }
+
+// Wall time of one run; `parallel` gets the fraction of steps on more than one thread.
+double seconds(const Scenario& scenario, unsigned n, double& parallel) {
   Diagram d = Diagram::build(scenario, plugins());
   NullSink sink;
   const auto start = std::chrono::steady_clock::now();
-  runDiagram(d, sink, {threads, {}, {}});
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const RunStatistics s = runDiagram(d, sink, threads(n));
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  parallel = static_cast<double>(s.parallelSteps) / static_cast<double>(s.steps);
+  return wall;
 }
 
-void TwoThreadSpeedup(benchmark::State& state) {
-  // ~0.1 ms of arithmetic per component and step: large against the pool's hand-off.
-  const Scenario scenario = parseScenario(
-      "experiment: {stop: 200, step: 1}\n"
-      "components:\n"
-      "  - {name: a, kind: fixture.busy, parameters: {work: 30000}}\n"
-      "  - {name: b, kind: fixture.busy, parameters: {work: 30000}}\n",
-      "busy.yaml");
-  double one = 0.0, two = 0.0;
+void compareThreads(benchmark::State& state, const std::string& yaml) {
+  const Scenario scenario = parseScenario(yaml, "busy.yaml");
+  double one = 0.0, two = 0.0, parallel = 0.0, fraction = 0.0;
   for (auto _ : state) {
-    one += seconds(scenario, 1);
-    two += seconds(scenario, 2);
+    one += seconds(scenario, 1, fraction);
+    two += seconds(scenario, 2, fraction);
+    parallel += fraction;
   }
   const double iterations = static_cast<double>(state.iterations());
   state.counters["t1_ms"] = 1e3 * one / iterations;
   state.counters["t2_ms"] = 1e3 * two / iterations;
   state.counters["speedup"] = one / two;
+  state.counters["parallel"] = parallel / iterations;
 }
-BENCHMARK(TwoThreadSpeedup)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void TwoThreadSpeedup(benchmark::State& state) {
+  const std::string work = std::to_string(state.range(0));
+  compareThreads(state, "experiment: {stop: " + std::to_string(stepsFor(state.range(0))) + ", step: 1}\n"
+                        "components:\n"
+                        "  - {name: a, kind: fixture.busy, parameters: {work: " + work + "}}\n"
+                        "  - {name: b, kind: fixture.busy, parameters: {work: " + work + "}}\n");
+}
+BENCHMARK(TwoThreadSpeedup)->Arg(30)->Arg(3000)->Arg(15000)->Arg(30000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void TwoLoopsSpeedup(benchmark::State& state) {
+  const std::string work = std::to_string(state.range(0));
+  std::string yaml = "experiment: {stop: " + std::to_string(stepsFor(state.range(0))) + ", step: 1}\ncomponents:\n";
+  for (const char* loop : {"a", "b"})
+    yaml += std::string("  - {name: ") + loop + "_plant, kind: fixture.busy, parameters: {work: " + work + "}}\n" +
+            "  - {name: " + loop + "_ctrl, kind: fixture.gain, parameters: {k: 0.5}}\n";
+  yaml += "connections: [a_plant.y -> a_ctrl.u0, a_ctrl.y0 -> a_plant.u, b_plant.y -> b_ctrl.u0, b_ctrl.y0 -> b_plant.u]\n";
+  compareThreads(state, yaml);
+}
+BENCHMARK(TwoLoopsSpeedup)->Arg(30)->Arg(3000)->Arg(15000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "mechsim/component.hpp"
 #include "mechsim/host/exchange_plan.hpp"
+#include "mechsim/host/islands.hpp"
 #include "mechsim/host/plugin_loader.hpp"
 #include "mechsim/host/scenario.hpp"
 
@@ -37,6 +38,7 @@ class Diagram {
   const std::vector<Link>& links() const noexcept { return links_; }
   const std::vector<RecordedVariable>& recorded() const noexcept { return recorded_; }
   const ExchangePlan& plan() const noexcept { return plan_; }
+  const std::vector<Island>& islands() const noexcept { return islands_; }
 
  private:
   Experiment experiment_;
@@ -44,6 +46,7 @@ class Diagram {
   std::vector<Link> links_;
   std::vector<RecordedVariable> recorded_;
   ExchangePlan plan_;
+  std::vector<Island> islands_;
 };
 
 }  // namespace mechsim::host

@@ -1,14 +1,19 @@
 #pragma once
 // The master algorithm (ARCHITECTURE §3). At the start time: enterInitialization for every
 // component, then the initialization exchange (each component leaves initialization just before its
-// outputs are first read) and a recorded row. Then for each communication step t -> t + h:
-//   1. every component doStep(t, h), in parallel on the StepPool, inputs held;
-//   2. the exchange at t + h in plan order (feedforward chains see no delay);
-//   3. a recorded row at t + h (values after the exchange, so feedthrough outputs are current).
-// Results do not depend on the number of threads: steps are independent and everything else runs
-// on the calling thread in a fixed order.
+// outputs are first read) and a recorded row. Then for each communication step t -> t + h, island by
+// island (islands.hpp: the parts no connection joins):
+//   1. every component of the island doStep(t, h), inputs held;
+//   2. the island's part of the exchange at t + h in plan order (feedforward chains see no delay);
+//   3. its recorded values at t + h (after the exchange, so feedthrough outputs are current);
+// then the row at t + h. Islands share nothing, so whole islands are spread over the StepPool's
+// threads; ThreadChoice decides per step from measured step times whether more than one thread
+// pays. Results do not depend on the number of threads or on that choice: each island runs in a
+// fixed order on one thread at a time, and warnings and failures are reported in island order.
+#include <cstddef>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "mechsim/host/diagram.hpp"
 #include "mechsim/host/result_sink.hpp"
@@ -21,10 +26,21 @@ struct RunOptions {
   std::function<void(double)> progress;
   // Status::warning messages from components (the run goes on).
   std::function<void(const std::string&)> warning;
+  // false: every step on min(threads, islands) threads, whether that pays or not (tests, benchmarks).
+  bool adaptive = true;
+  // Measure each component's time (its doStep, getReal and setReal calls) into RunStatistics.
+  bool timeComponents = false;
+};
+
+struct RunStatistics {
+  std::size_t steps = 0;
+  std::size_t parallelSteps = 0;  // steps run on more than one thread
+  // Per instance, seconds spent in its calls during the steps (empty unless timeComponents).
+  std::vector<double> componentSeconds;
 };
 
 // Throws HostError naming the component, the call and the time of the first failure; every row
 // before that time has been passed to `sink`. Components are terminated in every case.
-void runDiagram(Diagram& diagram, ResultSink& sink, const RunOptions& options = {});
+RunStatistics runDiagram(Diagram& diagram, ResultSink& sink, const RunOptions& options = {});
 
 }  // namespace mechsim::host

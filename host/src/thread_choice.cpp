@@ -1,0 +1,43 @@
+#include "mechsim/host/thread_choice.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace mechsim::host {
+
+ThreadChoice::ThreadChoice() {
+  recent_.reserve(kCounted);
+  tried_.reserve(kCounted);
+}
+
+void ThreadChoice::took(double seconds) {
+  ++count_;
+  if (!trial_) {
+    if (count_ + static_cast<int>(kCounted) > stretch_) recent_.push_back(seconds);
+    if (count_ < stretch_) return;
+    trial_ = true;
+    count_ = 0;
+    return;
+  }
+  if (count_ > kSettle) tried_.push_back(seconds);
+  if (count_ < kTrial) return;
+  if (trimmedMean(tried_) < (1.0 - kMargin) * trimmedMean(recent_)) {
+    parallel_ = !parallel_;
+    stretch_ = kFirstStretch;
+  } else {
+    stretch_ = std::min(2 * stretch_, kLongestStretch);
+  }
+  trial_ = false;
+  count_ = 0;
+  recent_.clear();
+  tried_.clear();
+}
+
+double ThreadChoice::trimmedMean(std::vector<double> samples) {
+  std::sort(samples.begin(), samples.end());
+  const std::size_t kept = samples.size() - samples.size() / 4;
+  return std::accumulate(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(kept), 0.0) /
+         static_cast<double>(kept);
+}
+
+}  // namespace mechsim::host
