@@ -75,8 +75,6 @@ class Run {
       b->columns.push_back(k);
       b->values.resize(b->refs.size());
     }
-    if (options.threads > 1 && islands_.size() > 1)
-      pool_ = std::make_unique<StepPool>(static_cast<unsigned>(std::min<std::size_t>(options.threads, islands_.size())));
   }
 
   RunStatistics execute() {
@@ -101,16 +99,17 @@ class Run {
     const std::function<void(unsigned)> task = [this](unsigned thread) { stepShare(thread); };
     ThreadChoice choice;
     bool wasParallel = false;
+    const bool several = options_.threads > 1 && islands_.size() > 1;
     int percent = 0;
     for (long long k = 0; k < steps; ++k) {
       t_ = e.start + static_cast<double>(k) * e.step;  // no accumulated round-off
       next_ = k + 1 == steps ? e.stop : e.start + static_cast<double>(k + 1) * e.step;
-      const bool parallel = pool_ && (!options_.adaptive || choice.parallel());
-      const bool timed = pool_ && choice.timing();
+      const bool parallel = several && (!options_.adaptive || choice.parallel());
+      const bool timed = several && choice.timing();
       const auto start = timed ? Clock::now() : Clock::time_point{};
       // Island costs decide the partition; on one thread they are sampled, as a clock read costs
       // about 30 ns and a step of small components not much more.
-      timeIslands_ = parallel || (pool_ && k % kSampleSteps == 0);
+      timeIslands_ = parallel || (several && k % kSampleSteps == 0);
       if (parallel) {
         stepInParallel(task);
         ++statistics.parallelSteps;
@@ -127,7 +126,7 @@ class Run {
         options_.progress(static_cast<double>(k + 1) / static_cast<double>(steps));
       }
       if (timeIslands_) average(rowSeconds_, since(written));
-      if (pool_) choice.took(timed ? since(start) : 0.0);
+      if (several) choice.took(timed ? since(start) : 0.0);
     }
     for (std::size_t i = 0; i < d_.instances().size(); ++i)
       check(i, component(i).terminate(), "terminate", e.stop, warnings);
@@ -251,6 +250,9 @@ class Run {
   }
 
   void stepInParallel(const std::function<void(unsigned)>& task) {
+    if (!pool_)  // created when first used: a run that never uses it does not start a thread
+      pool_ = std::make_unique<StepPool>(
+          static_cast<unsigned>(std::min<std::size_t>(options_.threads, islands_.size())));
     if (partition_.empty() || ++stepsSincePartition_ == kRepartitionSteps) {
       std::vector<double> cost;
       for (const auto& r : islands_) cost.push_back(r.seconds);
@@ -278,7 +280,7 @@ class Run {
   std::vector<double> slots_, row_, values_;  // initialization exchange and the row
   std::vector<std::size_t> local_;            // instance -> its index in its island
   std::vector<IslandRun> islands_;
-  std::unique_ptr<StepPool> pool_;             // only with more than one thread and island
+  std::unique_ptr<StepPool> pool_;
   std::vector<std::vector<std::size_t>> partition_;
   int stepsSincePartition_ = 0;
   double rowSeconds_ = 0.0;  // time per row on the master's thread, averaged

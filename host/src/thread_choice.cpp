@@ -21,7 +21,7 @@ void ThreadChoice::took(double seconds) {
   }
   if (count_ > kSettle) tried_.push_back(seconds);
   if (count_ < kTrial) return;
-  if (trimmedMean(tried_) < (1.0 - kMargin) * trimmedMean(recent_)) {
+  if (mean(tried_) < (1.0 - kMargin) * mean(recent_)) {
     parallel_ = !parallel_;
     stretch_ = kFirstStretch;
   } else {
@@ -33,11 +33,8 @@ void ThreadChoice::took(double seconds) {
   tried_.clear();
 }
 
-double ThreadChoice::trimmedMean(std::vector<double> samples) {
-  std::sort(samples.begin(), samples.end());
-  const std::size_t kept = samples.size() - samples.size() / 4;
-  return std::accumulate(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(kept), 0.0) /
-         static_cast<double>(kept);
+double ThreadChoice::mean(const std::vector<double>& samples) {
+  return std::accumulate(samples.begin(), samples.end(), 0.0) / static_cast<double>(samples.size());
 }
 
 }  // namespace mechsim::host

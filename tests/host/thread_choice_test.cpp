@@ -1,6 +1,6 @@
 // ThreadChoice with synthetic step times: it moves to several threads when they are faster, stays
-// on one when they are not (spending only its trials there), and one preempted step per trial
-// does not mislead it.
+// on one when they are not (spending only its trials there), and counts stalls of a preempted
+// worker against several threads.
 #include <gtest/gtest.h>
 
 #include "mechsim/host/thread_choice.hpp"
@@ -28,7 +28,8 @@ TEST(ThreadChoice, MovesToSeveralThreadsWhenTheyPay) {
   const int steps = 10000;
   const int p = parallelSteps(steps, 10e-6, 6e-6);
   EXPECT_GT(p, steps * 98 / 100);
-  EXPECT_EQ(parallelSteps(steps, 10e-6, 6e-6, true), p);  // the slowest quarter is trimmed
+  // Every 7th step 100 times longer: 6 us on average becomes 91 us, worse than one thread.
+  EXPECT_EQ(parallelSteps(steps, 10e-6, 6e-6, true), 9 * ThreadChoice::kTrial);
 }
 
 TEST(ThreadChoice, StaysOnOneThreadWhenSeveralDoNotPay) {

@@ -8,7 +8,8 @@
 // stretch's last ones. A trial that does not switch doubles the next stretch, up to kLongestStretch,
 // so a run that does not gain from a second thread spends about 1.5 % of its first 10 000 steps and
 // under 0.4 % of later ones trying.
-// Means are trimmed (the slowest quarter dropped), as a shared machine preempts a step now and then.
+// Plain means: on a loaded machine a worker preempted in the middle of its island stalls the step
+// for a time slice, and that is a real cost of using it.
 #include <cstddef>
 #include <vector>
 
@@ -34,7 +35,7 @@ class ThreadChoice {
 
  private:
   static constexpr std::size_t kCounted = kTrial - kSettle;
-  static double trimmedMean(std::vector<double> samples);
+  static double mean(const std::vector<double>& samples);
 
   bool parallel_ = false;
   bool trial_ = false;
