@@ -123,7 +123,9 @@ void Plant::restart(const Vector6d& tau) {
     o.absoluteTolerances = Eigen::VectorXd::Constant(dae_.size(), options_.multiplierTolerance);
     o.absoluteTolerances.head(18).setConstant(options_.positionTolerance);
     o.absoluteTolerances.segment(18, 18).setConstant(options_.velocityTolerance);
+    o.absoluteTolerances.tail(kConstraints).setConstant(options_.driftMultiplierTolerance);
     o.maxStepSize = options_.maxStepSize;
+    o.initialStepSize = options_.initialStepSize;
     o.jacobianReuseCjChange = options_.jacobianReuseCjChange;
     integrator_ = std::make_unique<core::DaeIntegrator>(
         dae_.size(), [this](double t, core::ConstVectorRef yy, core::ConstVectorRef yyp, core::VectorRef rr) {

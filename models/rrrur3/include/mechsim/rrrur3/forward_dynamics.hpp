@@ -52,8 +52,22 @@ JointVector forwardAccelerations(const Model& model, const ClosedLoopSystem& sys
 struct PlantOptions {
   double relativeTolerance = 1e-8;   // §8.4
   double positionTolerance = 1e-10;  // rad
-  double velocityTolerance = 1e-8;   // rad/s
-  double multiplierTolerance = 1.0;  // outside the error test; loose so the Newton test ignores eps/h² noise
+  // rad/s. 1e-8 (the spec's) made the light distal joints' rates fail IDA's error test about 3
+  // times per 1 ms held-torque step (chain 3 joint 6, 1/(rtol |v| + atol) ≈ 1e8): each torque jump
+  // is a kink of O(h Δv̇) in v. With 1e-6 the trocar platform stays within 6e-7 m of an rtol
+  // 1e-10, atol 1e-8 reference run, the tracking error within 1.2e-6 m (README, "Forward-dynamics
+  // speed"), at 10 instead of 17 IDA steps per communication step.
+  double velocityTolerance = 1e-6;
+  // The multipliers are outside the error test, in the Newton test only. λ (N, N·m): loose, so the
+  // Newton test ignores its eps/h² noise. μ (the GGL drift correction, exactly 0): tighter, because
+  // a Newton iterate accepted with a reused Jacobian may leave μ off by ~ its tolerance, and μ moves
+  // q off the constraints (q̇ = v − Φ_qᵀμ); 1e-8 makes the corrector fail at tiny steps (index-2
+  // rounding), as for rus6.
+  double multiplierTolerance = 1.0;
+  double driftMultiplierTolerance = 1e-6;
+  // First step after a (re)start. IDA's own estimate from the tight tolerances is ~1e-14 s, where
+  // the index-2 Newton iteration cannot converge on μ.
+  double initialStepSize = 1e-5;
   double maxStepSize = 0.0;  // 0: the communication step
   // §8.4 as written re-initialises IDA consistently whenever τ changes (ZOH inputs jump at every
   // step). A held input only changes the residual, so by default IDA continues through the jump
