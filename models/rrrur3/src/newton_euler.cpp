@@ -68,15 +68,37 @@ const std::vector<std::string>& NewtonEulerSolution::reactionNames() {
   return names;
 }
 
-const NewtonEulerSolution& NewtonEulerSolver::solve(const Model& model, const MechanismLoads& loads) {
-  using core::Rx;
-  using core::Rz;
+namespace {
+
+bool sameFrames(const ChainFrames& a, const ChainFrames& b) {
+  return a.R5 == b.R5 && a.R7 == b.R7 && a.R9 == b.R9 && a.R11 == b.R11 && a.R12 == b.R12 && a.R14 == b.R14 &&
+         a.R17 == b.R17 && a.O4 == b.O4 && a.O6 == b.O6 && a.O8 == b.O8 && a.O10 == b.O10 && a.O13 == b.O13 &&
+         a.P == b.P && a.axis == b.axis && a.point == b.point;
+}
+
+// The geometry the matrix is built from (a model rebuilt at the same address must not reuse it).
+bool sameMatrixGeometry(const ChainGeometry& a, const ChainGeometry& b) {
+  return a.r57 == b.r57 && a.h87 == b.h87 && a.h109 == b.h109 && a.h1312 == b.h1312 && a.R17in14 == b.R17in14 &&
+         a.r == b.r;
+}
+
+}  // namespace
+
+bool NewtonEulerSolver::factored(const Model& model, const std::array<ChainFrames, kChains>& frames) const {
+  if (!factoredValid_) return false;
+  for (int i = 0; i < kChains; ++i)
+    if (!sameFrames(frames[i], factoredFrames_[i]) || !sameMatrixGeometry(model.chain[i], factoredGeometry_[i]))
+      return false;
+  return true;
+}
+
+void NewtonEulerSolver::factor(const Model& model, const std::array<ChainFrames, kChains>& frames) {
   A_.setZero();
   Vector6d eM = Vector6d::Zero();
   eM[3] = 1.0;  // unit moment about the local x axis (the actuator axis)
   for (int i = 0; i < kChains; ++i) {
     const ChainGeometry& g = model.chain[i];
-    const ChainFrames& f = loads.frames[i];
+    const ChainFrames& f = frames[i];
     // Joint angles from the frames (R_7^5 = Rx(θ76) etc.), so the blocks use exactly the FK state.
     const Eigen::Matrix3d R75 = f.R5.transpose() * f.R7, R97 = f.R7.transpose() * f.R9;
     const Eigen::Matrix3d R119 = f.R9.transpose() * f.R11, R1112 = f.R12.transpose() * f.R11;
@@ -104,7 +126,27 @@ const NewtonEulerSolution& NewtonEulerSolver::solve(const Model& model, const Me
     place(A_, row4, ne::F45(i), Q1412, kF45, -1.0);
     // Body 5 (frame 17): Σ_i Q(R_14i^17, r_i) F45_i + F_e^17 = Q_G5 D5.
     place(A_, row5, ne::F45(i), Q(g.R17in14.transpose(), g.r), kF45, 1.0);
-    const int rows[kLinks] = {row1, row2, row3, row4};
+  }
+  factoredValid_ = false;  // until the checks below pass
+  // Type-II check on the well-scaled reduced matrix (§5.5); the 78×78 mixes units, so its own
+  // estimate only guards against an exactly zero pivot.
+  reducedMatrix(frames, reduced_);
+  reducedLu_.compute(reduced_);
+  if (const double rc = reducedLu_.rcond(); !(rc >= kParallelRcond)) throw ParallelSingular("78x78 Newton-Euler statics", rc);
+  lu_.compute(A_);
+  if (!(lu_.matrixLU().diagonal().cwiseAbs().minCoeff() > 0.0)) throw ParallelSingular("78x78 Newton-Euler statics", 0.0);
+  factoredValid_ = true;
+  factoredFrames_ = frames;
+  for (int i = 0; i < kChains; ++i) factoredGeometry_[i] = model.chain[i];
+  ++factorizations_;
+}
+
+const NewtonEulerSolution& NewtonEulerSolver::solve(const Model& model, const MechanismLoads& loads) {
+  if (!factored(model, loads.frames)) factor(model, loads.frames);
+  for (int i = 0; i < kChains; ++i) {
+    const ChainGeometry& g = model.chain[i];
+    const ChainFrames& f = loads.frames[i];
+    const int rows[kLinks] = {6 * i, 6 * (3 + i), 6 * (6 + i), 6 * (9 + i)};
     for (int b = 0; b < kLinks; ++b)
       b_.segment<6>(rows[b]) = toBodyFrame(f.linkRotation(b), g.links[b].centerOfMass, loads.links[i][b].dAlembert);
   }
@@ -112,13 +154,6 @@ const NewtonEulerSolution& NewtonEulerSolver::solve(const Model& model, const Me
   const core::Wrench& fe = loads.externalAtP;
   b_.segment<6>(72) = toBodyFrame(R17, model.platform.centerOfMass, loads.platform.dAlembert) -
                       (Vector6d() << R17.transpose() * fe.force, R17.transpose() * fe.moment).finished();
-  // Type-II check on the well-scaled reduced matrix (§5.5); the 78×78 mixes units, so its own
-  // estimate only guards against an exactly zero pivot.
-  reducedMatrix(loads.frames, reduced_);
-  reducedLu_.compute(reduced_);
-  if (const double rc = reducedLu_.rcond(); !(rc >= kParallelRcond)) throw ParallelSingular("78x78 Newton-Euler statics", rc);
-  lu_.compute(A_);
-  if (!(lu_.matrixLU().diagonal().cwiseAbs().minCoeff() > 0.0)) throw ParallelSingular("78x78 Newton-Euler statics", 0.0);
   solution_.x = lu_.solve(b_);
   for (int i = 0; i < kChains; ++i) {
     solution_.tau[2 * i] = solution_.x[ne::T12(i)];

@@ -54,6 +54,27 @@ void expectAllFormsAgree(const Model& model, const RandomState& s, const Vector6
     EXPECT_LT((full.F45(i) - reduced.F45(loads.frames[i], i)).cwiseAbs().maxCoeff(), kTorqueTolerance * scale);
 }
 
+TEST(Rrrur3Statics, ASecondSolveAtTheSameConfigurationReusesTheLuBitForBit) {
+  const Model model(Parameters::thesis());
+  std::mt19937 rng(5);
+  const RandomState s = randomState(model, rng, true);
+  const JointVector otherQdd = 2.0 * s.qdd + JointVector::Constant(0.1);
+  NewtonEulerSolver reusing, fresh;
+  const Vector6d first = inverseDynamics(model, reusing, s.q, s.qd, s.qdd, thesisExternalLoad()).tau;
+  const Vector6d second = inverseDynamics(model, reusing, s.q, s.qd, otherQdd, thesisExternalLoad()).tau;
+  EXPECT_EQ(reusing.factorizations(), 1);  // only the right-hand side changed
+  EXPECT_EQ(second, inverseDynamics(model, fresh, s.q, s.qd, otherQdd, thesisExternalLoad()).tau);
+  EXPECT_NE(first, second);
+  // A new configuration, or the same one under other geometry, factors again.
+  const RandomState t = randomState(model, rng, true);
+  inverseDynamics(model, reusing, t.q, t.qd, t.qdd, thesisExternalLoad());
+  EXPECT_EQ(reusing.factorizations(), 2);
+  const Model other(Parameters::named("default"));
+  const NewtonEulerSolution& a = inverseDynamics(other, reusing, t.q, t.qd, t.qdd, thesisExternalLoad());
+  NewtonEulerSolver freshOther;
+  EXPECT_EQ(a.tau, inverseDynamics(other, freshOther, t.q, t.qd, t.qdd, thesisExternalLoad()).tau);
+}
+
 TEST(Rrrur3Statics, V13_ThreeFormulationsAgreeAtRest) {
   const Model model(Parameters::thesis());
   std::mt19937 rng(21);

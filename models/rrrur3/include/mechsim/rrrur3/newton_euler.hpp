@@ -41,19 +41,32 @@ struct NewtonEulerSolution {
   static const std::vector<std::string>& reactionNames();
 };
 
-// Owns the 78×78 matrix and its LU, so repeated solves do not allocate.
+// Owns the 78×78 matrix and its LU, so repeated solves do not allocate. The matrix depends on the
+// configuration only (the loads enter the right-hand side), so a solve at the frames of the
+// previous one reuses its factorisation: a controller's feedforward and commanded torques at one
+// configuration cost one LU, not two. The result is bit-identical to a fresh solve.
 class NewtonEulerSolver {
  public:
   // Throws ParallelSingular if the matrix is numerically singular (type-II singularity).
   const NewtonEulerSolution& solve(const Model& model, const MechanismLoads& loads);
+  // LU factorisations so far (one per distinct configuration solved in a row).
+  long factorizations() const noexcept { return factorizations_; }
 
  private:
+  bool factored(const Model& model, const std::array<ChainFrames, kChains>& frames) const;
+  void factor(const Model& model, const std::array<ChainFrames, kChains>& frames);
+
+
   Eigen::Matrix<double, kNewtonEulerSize, kNewtonEulerSize> A_;
   NewtonEulerVector b_;
   Eigen::PartialPivLU<Eigen::Matrix<double, kNewtonEulerSize, kNewtonEulerSize>> lu_{kNewtonEulerSize};
   NewtonEulerSolution solution_;
   Eigen::Matrix<double, 18, 18> reduced_;
   Eigen::PartialPivLU<Eigen::Matrix<double, 18, 18>> reducedLu_{18};
+  bool factoredValid_ = false;  // lu_ holds the factorisation at these frames and chain geometry
+  std::array<ChainFrames, kChains> factoredFrames_{};
+  std::array<ChainGeometry, kChains> factoredGeometry_{};
+  long factorizations_ = 0;
 };
 
 }  // namespace mechsim::rrrur3
