@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <initializer_list>
 
 #include "mechsim/host/diagram.hpp"
 #include "mechsim/host/master.hpp"
@@ -23,9 +24,11 @@ class NullSink final : public host::ResultSink {
   void row(double, const std::vector<double>&) override {}
 };
 
-void runScenario(benchmark::State& state, const char* file) {
+// `overrides` as `mechsim run --set`.
+void runScenario(benchmark::State& state, const char* file, std::initializer_list<const char*> overrides = {}) {
   static const host::PluginRegistry plugins({std::filesystem::path(MECHSIM_BUILD_PLUGIN_DIR)});
-  const host::Scenario scenario = host::loadScenario(std::filesystem::path(MECHSIM_SOURCE_DIR) / "scenarios" / file);
+  host::Scenario scenario = host::loadScenario(std::filesystem::path(MECHSIM_SOURCE_DIR) / "scenarios" / file);
+  for (const char* o : overrides) host::applyOverride(scenario, o);
   const double simulated = scenario.experiment.stop - scenario.experiment.start;
   double wall = 0.0;
   for (auto _ : state) {
@@ -43,10 +46,15 @@ void runScenario(benchmark::State& state, const char* file) {
 }
 
 void BM_Rus6Tracking(benchmark::State& state) { runScenario(state, "rus6_tracking.yaml"); }
+// The same with IDA's default Jacobian-reuse threshold (0.25), side by side with the plant's 0.9.
+void BM_Rus6TrackingIdaDefaultReuse(benchmark::State& state) {
+  runScenario(state, "rus6_tracking.yaml", {"plant.jacobian_reuse=0.25"});
+}
 void BM_Rrrur3Trocar(benchmark::State& state) { runScenario(state, "rrrur3_trocar.yaml"); }
 void BM_Rrrur3StaticHold(benchmark::State& state) { runScenario(state, "rrrur3_static_hold.yaml"); }
 void BM_HumanoidWalk(benchmark::State& state) { runScenario(state, "humanoid_walk.yaml"); }
 BENCHMARK(BM_Rus6Tracking)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(BM_Rus6TrackingIdaDefaultReuse)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_Rrrur3Trocar)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_Rrrur3StaticHold)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_HumanoidWalk)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
