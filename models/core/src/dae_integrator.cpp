@@ -116,6 +116,7 @@ DaeIntegrator::DaeIntegrator(int size, DaeResidualFunction residual, Eigen::Vect
     throw InvalidInputError("DaeIntegrator: differentialIds has the wrong size");
   if (options.absoluteTolerances.size() != 0 && options.absoluteTolerances.size() != size)
     throw InvalidInputError("DaeIntegrator: absoluteTolerances has the wrong size");
+  if (options.residualsPerJacobian < 0) throw InvalidInputError("DaeIntegrator: residualsPerJacobian must be >= 0");
   if (!(options.jacobianReuseCjChange >= 0.0 && options.jacobianReuseCjChange < 1.0))
     throw InvalidInputError("DaeIntegrator: jacobianReuseCjChange must lie in [0, 1)");
   Impl& m = *impl_;
@@ -242,6 +243,7 @@ DaeStatistics DaeIntegrator::statistics() const {
   IDAGetNumResEvals(m.ida, &v), s.residualEvaluations = v;
   IDAGetNumLinResEvals(m.ida, &v), s.jacobianResidualEvaluations = v;
   IDAGetNumJacEvals(m.ida, &v), s.jacobianEvaluations = v;
+  if (m.jacobian) s.jacobianResidualEvaluations += s.jacobianEvaluations * options_.residualsPerJacobian;
   IDAGetNumLinSolvSetups(m.ida, &v), s.linearSolverSetups = v;
   IDAGetNumErrTestFails(m.ida, &v), s.errorTestFailures = v;
   IDAGetNumNonlinSolvIters(m.ida, &v), s.nonlinearIterations = v;

@@ -73,6 +73,32 @@ void GglDae::residual(double t, ConstVectorRef y, ConstVectorRef yp, ConstVector
   r.segment(nq_ + nv_ + nc_, nc_).noalias() = J_ * v;
 }
 
+void GglDae::jacobian(double t, double cj, ConstVectorRef y, ConstVectorRef yp, ConstVectorRef u,
+                      Eigen::MatrixXd& J) const {
+  const int n = size(), differential = nq_ + nv_;
+  J.resize(n, n);
+  r0_.resize(n);
+  r1_.resize(n);
+  residual(t, y, yp, u, r0_);
+  yPerturbed_ = y;
+  ypPerturbed_ = yp;
+  constexpr double kRootEpsilon = 1.4901161193847656e-08;  // √ε: balances truncation and rounding
+  for (int j = 0; j < differential; ++j) {
+    const double delta = kRootEpsilon * std::max(1.0, std::abs(y[j]));
+    yPerturbed_[j] += delta;
+    ypPerturbed_[j] += cj * delta;
+    residual(t, yPerturbed_, ypPerturbed_, u, r1_);
+    J.col(j) = (r1_ - r0_) / delta;
+    yPerturbed_[j] = y[j];
+    ypPerturbed_[j] = yp[j];
+  }
+  // The scratch holds Φ_q and J of the last perturbed q: evaluate them at q itself.
+  system_.constraintJacobians(y.segment(0, nq_), phiQ_, J_);
+  J.rightCols(2 * nc_).setZero();
+  J.block(nq_, differential, nv_, nc_) = -J_.transpose();
+  J.block(0, differential + nc_, nq_, nc_) = phiQ_.transpose();
+}
+
 void GglDae::accelerations(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u,
                            Eigen::VectorXd& vdot, Eigen::VectorXd& lambda) const {
   Eigen::MatrixXd M, phiQ, J;

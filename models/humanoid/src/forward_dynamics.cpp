@@ -76,12 +76,16 @@ void HumanoidForwardDynamics::initialize(double t0, const Eigen::VectorXd& q, co
   o.absoluteTolerances.head(kNq + kNv).setConstant(options_.atol);
   o.initialStepSize = options_.initialStepSize;
   o.jacobianReuseCjChange = options_.jacobianReuseCjChange;
+  o.residualsPerJacobian = dae_.jacobianResidualEvaluations();
   ida_ = std::make_unique<core::DaeIntegrator>(
       dae_.size(),
       [this](double t, core::ConstVectorRef y, core::ConstVectorRef yp, core::VectorRef r) {
         dae_.residual(t, y, yp, input(t), r);
       },
-      dae_.differentialIds(), o);
+      dae_.differentialIds(), o,
+      [this](double t, double cj, core::ConstVectorRef y, core::ConstVectorRef yp, Eigen::MatrixXd& J) {
+        dae_.jacobian(t, cj, y, yp, input(t), J);  // exact multiplier columns
+      });
   impacts_.clear();
   initialProjection_ = ImpactReport{};
   initialProjection_.time = t0;

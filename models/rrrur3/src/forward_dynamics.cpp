@@ -127,11 +127,15 @@ void Plant::restart(const Vector6d& tau) {
     o.maxStepSize = options_.maxStepSize;
     o.initialStepSize = options_.initialStepSize;
     o.jacobianReuseCjChange = options_.jacobianReuseCjChange;
+    o.residualsPerJacobian = dae_.jacobianResidualEvaluations();
     integrator_ = std::make_unique<core::DaeIntegrator>(
         dae_.size(), [this](double t, core::ConstVectorRef yy, core::ConstVectorRef yyp, core::VectorRef rr) {
           dae_.residual(t, yy, yyp, tau_, rr);
         },
-        dae_.differentialIds(), o);
+        dae_.differentialIds(), o,
+        [this](double t, double cj, core::ConstVectorRef yy, core::ConstVectorRef yyp, Eigen::MatrixXd& J) {
+          dae_.jacobian(t, cj, yy, yyp, tau_, J);  // exact multiplier columns: 37 residuals, not 61
+        });
   }
   integrator_->reinitialize(t_, y, yp);
   running_ = true;

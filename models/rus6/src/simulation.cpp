@@ -27,10 +27,12 @@ ForwardSimulation::ForwardSimulation(const Model& model, ToolLoad load, TorqueFu
   Eigen::VectorXd ids(kSize);
   ids << dae_.differentialIds(), 1.0;
   core::DaeJacobianFunction jacobian;
-  if (!o.torqueDependsOnState)
+  if (!o.torqueDependsOnState) {
     jacobian = [this](double t, double cj, core::ConstVectorRef y, core::ConstVectorRef yp, Eigen::MatrixXd& J) {
       this->jacobian(t, cj, y, yp, J);
     };
+    options.residualsPerJacobian = kJacobianResidualEvaluations;
+  }
   integrator_ = std::make_unique<core::DaeIntegrator>(
       kSize, [this](double t, core::ConstVectorRef y, core::ConstVectorRef yp, core::VectorRef r) { residual(t, y, yp, r); },
       ids, options, jacobian);

@@ -9,6 +9,7 @@
 
 #include "mechsim/core/dae_integrator.hpp"
 #include "mechsim/core/ggl_dae.hpp"
+#include "mechsim/test/ggl_jacobian_check.hpp"
 
 namespace mechsim::core {
 namespace {
@@ -114,6 +115,32 @@ PendulumRun runPendulum() {
   }
   run.statistics = integrator.statistics();
   return run;
+}
+
+TEST(CartesianPendulum, GglJacobianMatchesTheHandDerivedMatrix) {
+  // y = (x, y, vx, vy, λ, μ); F = (x' − vx + x μ, y' − vy + y μ, m vx' − x λ, m vy' + m g − y λ,
+  // ½(x² + y² − L²), x vx + y vy), so J = ∂F/∂y + cj ∂F/∂y' by hand:
+  const CartesianPendulum pendulum(kMass, kLength, kGravity);
+  const GglDae dae(pendulum);
+  const double x = 0.3, y = -0.74, vx = 1.7, vy = 0.9, lambda = -2.3, mu = 0.05, cj = 1234.5;
+  Eigen::VectorXd state(6), rates(6);
+  state << x, y, vx, vy, lambda, mu;
+  rates << 0.2, -0.1, 3.0, -4.0, 0.0, 0.0;
+  Eigen::MatrixXd expected(6, 6);
+  expected << cj + mu, 0, -1, 0, 0, x,  //
+      0, cj + mu, 0, -1, 0, y,          //
+      -lambda, 0, cj * kMass, 0, -x, 0,  //
+      0, -lambda, 0, cj * kMass, -y, 0,  //
+      x, y, 0, 0, 0, 0,                  //
+      vx, vy, x, y, 0, 0;
+  Eigen::MatrixXd J;
+  const Eigen::VectorXd u;
+  dae.jacobian(0.0, cj, state, rates, u, J);
+  // Forward differences with δ = √ε max(1, |y_j|): F is at most quadratic in y, so the truncation
+  // is δ/2 |∂²F| ≈ 1e-8 and the rounding ε |F + cj δ m| / δ ≈ 1e-7 here.
+  EXPECT_LT((J - expected).cwiseAbs().maxCoeff(), 1e-6) << J;
+  EXPECT_LT((test::gglJacobianByCentralDifferences(dae, 0.0, cj, state, rates, u) - expected).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_EQ(dae.jacobianResidualEvaluations(), 5);  // nq + nv + 1
 }
 
 TEST(CartesianPendulum, BaseClassDefaultsMatchClosedForms) {

@@ -10,6 +10,8 @@
 #include "mechsim/humanoid/forward_dynamics.hpp"
 #include "mechsim/humanoid/gait.hpp"
 #include "mechsim/humanoid/inverse_dynamics.hpp"
+#include "mechsim/humanoid/stance_weld.hpp"
+#include "mechsim/test/ggl_jacobian_check.hpp"
 
 namespace mechsim::humanoid {
 namespace {
@@ -148,6 +150,34 @@ TEST(HumanoidForwardDynamics, InverseDynamicsTorquesReproduceTheGaitAcceleration
     EXPECT_LT((w.head<3>() - cw.moment).norm(), 1e-8 * cw.force.norm()) << t;
     EXPECT_LT((w.tail<3>() - cw.force).norm(), 1e-8 * cw.force.norm()) << t;
   }
+}
+
+TEST(HumanoidForwardDynamics, StructuredJacobianMatchesCentralDifferences) {
+  // The plant's Newton matrix (GglDae::jacobian: exact multiplier columns, forward differences for
+  // q and ν) against central differences of the whole residual, mid-step on the gait with the left
+  // foot welded where it is, non-zero multipliers and y' off the solution.
+  const HumanoidModel m;
+  Reference ref(m);
+  ref.at(0.23);
+  HumanoidSystem system(m);
+  core::TreeData d(m.tree());
+  core::forwardKinematics(m.tree(), d, ref.q);
+  system.setSupport(Side::left, StanceWeld(m).pose(d, Side::left));
+  const core::GglDae dae(system);
+  Eigen::VectorXd y, yp;
+  dae.consistentValues(0.0, ref.q, ref.v, ref.r.tau, y, yp);
+  const int nc = system.constraintSize();
+  y.tail(nc).setConstant(1e-3);  // μ
+  yp.head(kNq) += Eigen::VectorXd::Constant(kNq, 0.01);
+  const double cj = 2.0 / 1e-3;  // BDF2 at h = 1 ms
+  Eigen::MatrixXd J;
+  dae.jacobian(0.0, cj, y, yp, ref.r.tau, J);
+  const Eigen::MatrixXd reference = test::gglJacobianByCentralDifferences(dae, 0.0, cj, y, yp, ref.r.tau);
+  // Forward differences: √ε-relative truncation of second derivatives of the tree's dynamics and
+  // rounding ε |F| / δ (|F| up to ~1e3 N·m); 1e-5 of the largest entry (cj M) covers both.
+  EXPECT_LT((J - reference).cwiseAbs().maxCoeff(), 1e-5 * reference.cwiseAbs().maxCoeff());
+  EXPECT_LT((J - reference).rightCols(2 * nc).cwiseAbs().maxCoeff(), 1e-7);  // the exact (linear) columns
+  EXPECT_EQ(dae.jacobianResidualEvaluations(), kNq + kNv + 1);
 }
 
 TEST(HumanoidForwardDynamics, SingleSupportHoldStaysAtRest) {

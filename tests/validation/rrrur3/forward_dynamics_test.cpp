@@ -7,6 +7,7 @@
 #include "mechsim/rrrur3/forward_dynamics.hpp"
 #include "mechsim/rrrur3/inverse_dynamics.hpp"
 #include "mechsim/rrrur3/thesis_trajectory.hpp"
+#include "mechsim/test/ggl_jacobian_check.hpp"
 #include "rrrur3_test_util.hpp"
 
 namespace mechsim::rrrur3 {
@@ -133,6 +134,29 @@ void expectNoDrift(const RunResult& r) {  // V24
 
 double rotationError(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return Eigen::AngleAxisd(a.transpose() * b).angle();
+}
+
+TEST(Rrrur3ForwardDynamics, StructuredJacobianMatchesCentralDifferences) {
+  // The plant's Newton matrix (GglDae::jacobian: exact multiplier columns, forward differences for
+  // q and v) against central differences of the whole residual, on the moving thesis path with
+  // non-zero multipliers and y' off the solution, so that every block is exercised.
+  const Model model(Parameters::thesis());
+  const PathState s = pathState(model, thesisTrajectory(), 2.5);
+  const ClosedLoopSystem system(model);
+  const core::GglDae dae(system);
+  Eigen::VectorXd y, yp;
+  const Vector6d tau = Vector6d::Constant(0.3);
+  dae.consistentValues(0.0, s.q, s.qd, tau, y, yp);
+  y.tail(kConstraints).setConstant(1e-3);  // μ
+  yp.head(18) += JointVector::Constant(0.01);
+  const double cj = 2.0 / 1e-3;  // BDF2 at h = 1 ms
+  Eigen::MatrixXd J;
+  dae.jacobian(0.0, cj, y, yp, tau, J);
+  const Eigen::MatrixXd reference = mechsim::test::gglJacobianByCentralDifferences(dae, 0.0, cj, y, yp, tau);
+  // Forward differences: √ε-relative truncation of the kinematics' second derivatives times the
+  // loads (~10 N·m) and rounding ε |F| / δ; 1e-5 of the largest entry (cj M ~ 1e2) covers both.
+  EXPECT_LT((J - reference).cwiseAbs().maxCoeff(), 1e-5 * reference.cwiseAbs().maxCoeff());
+  EXPECT_LT((J - reference).rightCols(2 * kConstraints).cwiseAbs().maxCoeff(), 1e-8);  // exact columns
 }
 
 TEST(Rrrur3ForwardDynamics, V20_ConsistentInitialisationAndRest) {

@@ -59,6 +59,9 @@ struct DaeOptions {
   int maxOrder = 5;                      // BDF order limit (1..5)
   long maxStepsPerCall = 50000;          // IDA steps allowed between two communication points
   DaeLinearSolver linearSolver = DaeLinearSolver::eigenDense;
+  // Residual evaluations one call of the given Jacobian function makes (a structured difference
+  // quotient), so that DaeStatistics::jacobianResidualEvaluations counts them as it counts IDA's.
+  int residualsPerJacobian = 0;
   // IDASetDeltaCjLSetup: IDA re-forms and re-factors the Newton matrix J = F_y + cj F_y' only when
   // cj = α/h has moved by more than this fraction since the last factorisation. The default is
   // IDA's own 0.25. Under a held input that changes every communication step it re-forms J several
@@ -74,7 +77,8 @@ struct DaeOptions {
 struct DaeStatistics {
   long steps = 0;                           // accepted BDF steps
   long residualEvaluations = 0;             // calls of F for the Newton iteration
-  long jacobianResidualEvaluations = 0;     // calls of F for difference-quotient Jacobians
+  long jacobianResidualEvaluations = 0;     // calls of F for difference-quotient Jacobians (IDA's or
+                                            // the Jacobian function's, DaeOptions::residualsPerJacobian)
   long jacobianEvaluations = 0;             // Jacobians formed (analytic or difference quotients)
   long linearSolverSetups = 0;              // LU factorisations of the Newton matrix
   long nonlinearIterations = 0;             // Newton iterations

@@ -60,6 +60,13 @@ class GglDae {
   Eigen::VectorXd absoluteTolerances(double state, double multipliers) const;
   // F(t, y, y') with inputs u held.
   void residual(double t, ConstVectorRef y, ConstVectorRef yp, ConstVectorRef u, VectorRef r) const;
+  // The Newton matrix J = ∂F/∂y + cj ∂F/∂y' for DaeIntegrator. F is linear in λ and μ, so their
+  // columns are exact (−Jᵀ in the motion rows, Φ_qᵀ in the position rows); the q and v columns are
+  // forward differences of F perturbing y_j by δ and y'_j by cj δ together (δ = √ε max(1, |y_j|)),
+  // as IDA's own difference quotient does: nq + nv + 1 residual evaluations instead of n + 1.
+  void jacobian(double t, double cj, ConstVectorRef y, ConstVectorRef yp, ConstVectorRef u, Eigen::MatrixXd& J) const;
+  // Residual evaluations one jacobian() call makes.
+  int jacobianResidualEvaluations() const noexcept { return nq_ + nv_ + 1; }
 
   // Given (q, v) that satisfy Φ = 0 and J v = 0, solves [M −Jᵀ; J 0] (v̇, λ) = (B u − h, −J̇ v) and
   // returns y = (q, v, λ, 0), y' = (G v, v̇, 0, 0). J̇ v is found by differentiating J v along v.
@@ -89,6 +96,7 @@ class GglDae {
   const ConstrainedSystem& system_;
   int nq_, nv_, nc_;
   mutable Eigen::MatrixXd phiQ_, J_;  // residual scratch, sized on first use
+  mutable Eigen::VectorXd r0_, r1_, yPerturbed_, ypPerturbed_;  // jacobian scratch
 };
 
 }  // namespace mechsim::core

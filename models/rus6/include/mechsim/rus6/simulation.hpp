@@ -84,6 +84,7 @@ class ForwardSimulation {
   // difference quotients perturbing the same coordinate of all six legs at once (a leg's
   // coordinates reach only that leg's rows), the 13 platform columns one by one: 20 residual
   // evaluations instead of 86.
+  static constexpr int kJacobianResidualEvaluations = 1 + 2 * 3 + 13;
   void jacobian(double t, double cj, core::ConstVectorRef y, core::ConstVectorRef yp, Eigen::MatrixXd& J) const;
 
  private:
