@@ -61,10 +61,11 @@ struct PlantOptions {
   // The multipliers are outside the error test, in the Newton test only. λ (N, N·m): loose, so the
   // Newton test ignores its eps/h² noise. μ (the GGL drift correction, exactly 0): tighter, because
   // a Newton iterate accepted with a reused Jacobian may leave μ off by ~ its tolerance, and μ moves
-  // q off the constraints (q̇ = v − Φ_qᵀμ); 1e-8 makes the corrector fail at tiny steps (index-2
-  // rounding), as for rus6.
+  // q off the constraints (q̇ = v − Φ_qᵀμ): with 1 the trocar's |Φ| reached 4.6e-8, with 1e-4 it
+  // stays below 5.2e-9 (for jacobian_reuse 0.5, 0.75, 0.9). 1e-6 and below made the corrector fail
+  // at tiny steps (index-2 rounding) for some reuse settings.
   double multiplierTolerance = 1.0;
-  double driftMultiplierTolerance = 1e-6;
+  double driftMultiplierTolerance = 1e-4;
   // First step after a (re)start. IDA's own estimate from the tight tolerances is ~1e-14 s, where
   // the index-2 Newton iteration cannot converge on μ.
   double initialStepSize = 1e-5;
