@@ -61,6 +61,12 @@ int KinematicTree::addBody(TreeBody b) {
     fail("joint placement must be finite with a rotation matrix");
   validateInertia(b.name, b.inertia);
   b.qIndex = b.vIndex = -1;
+  int axis = -1;
+  for (int k = 0; k < 3 && b.joint == JointType::revolute; ++k)
+    if (b.axis == Eigen::Vector3d::Unit(k)) axis = k;
+  axisIndex_.push_back(axis);
+  jointRotated_.push_back(b.jointRotation == Eigen::Matrix3d::Identity() ? 0 : 1);
+  spatialInertia_.push_back(SpatialInertia::fromCom(b.inertia.mass, b.inertia.com, b.inertia.inertia));
   bodies_.push_back(std::move(b));
   const int i = bodyCount() - 1;
   const int dofs = jointDofs(i);
@@ -76,6 +82,7 @@ int KinematicTree::addBody(TreeBody b) {
 void KinematicTree::setInertia(int i, const BodyInertia& inertia) {
   validateInertia(body(i).name, inertia);
   bodies_[static_cast<std::size_t>(i)].inertia = inertia;
+  spatialInertia_[static_cast<std::size_t>(i)] = SpatialInertia::fromCom(inertia.mass, inertia.com, inertia.inertia);
 }
 
 int KinematicTree::findBody(const std::string& name) const {
@@ -112,11 +119,21 @@ TreeData::TreeData(const KinematicTree& model) {
   I0.assign(n, Matrix6d::Zero());
   V.assign(n, Vector6d::Zero());
   A.assign(n, Vector6d::Zero());
+  Xup.assign(n, SpatialTransform{});
+  v.assign(n, Vector6d::Zero());
+  a.assign(n, Vector6d::Zero());
   f.assign(n, Vector6d::Zero());
-  Ic.assign(n, Matrix6d::Zero());
+  Ic.assign(n, SpatialInertia{});
+  Sw.assign(n, Vector6d::Zero());
+  IA.assign(n, Matrix6d::Zero());
+  c.assign(n, Vector6d::Zero());
+  U.assign(n, Vector6d::Zero());
+  u = Eigen::VectorXd::Zero(model.nv());
+  Dinv = Eigen::VectorXd::Zero(model.nv());
   tau = Eigen::VectorXd::Zero(model.nv());
   zeroAcceleration = Eigen::VectorXd::Zero(model.nv());
   M = Eigen::MatrixXd::Zero(model.nv(), model.nv());
+  ddq = Eigen::VectorXd::Zero(model.nv());
 }
 
 }  // namespace mechsim::core

@@ -74,7 +74,8 @@ TEST_P(TreeDynamics, MassMatrixEqualsSumOfBodyJacobianInertias) {
   TreeData d(tree);
   const Eigen::VectorXd q = randomConfiguration(tree, rng);
   const Eigen::MatrixXd M = crba(tree, d, q);
-  // Independent formulation: M = Σ_k J_ω,kᵀ I_Gk J_ω,k + m_k J_G,kᵀ J_G,k.
+  // Independent formulation on the world-frame kinematics: M = Σ_k J_ω,kᵀ I_Gk J_ω,k + m_k J_G,kᵀ J_G,k.
+  core::forwardKinematics(tree, d, q);
   Eigen::MatrixXd ref = Eigen::MatrixXd::Zero(tree.nv(), tree.nv()), J;
   for (int k = 0; k < tree.bodyCount(); ++k) {
     const auto kk = static_cast<std::size_t>(k);
@@ -93,6 +94,7 @@ TEST_P(TreeDynamics, GravityTorquesAreJacobianTransposeOfWeights) {
   const Eigen::VectorXd q = randomConfiguration(tree, rng);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(tree.nv());
   const Eigen::VectorXd g = rnea(tree, d, q, zero, zero);
+  core::forwardKinematics(tree, d, q);
   Eigen::VectorXd ref = Eigen::VectorXd::Zero(tree.nv());
   Eigen::MatrixXd J;
   for (int k = 0; k < tree.bodyCount(); ++k) {

@@ -18,6 +18,8 @@
 #include <Eigen/Core>
 
 #include "mechsim/core/spatial.hpp"
+#include "mechsim/core/spatial_inertia.hpp"
+#include "mechsim/core/spatial_transform.hpp"
 
 namespace mechsim::core {
 
@@ -69,27 +71,50 @@ class KinematicTree {
   // Neutral configuration: unit quaternion, zero angles.
   Eigen::VectorXd neutralConfiguration() const;
 
+  // Constants of the body-frame algorithms, kept up to date by addBody and setInertia: the body's
+  // spatial inertia about its origin in body coordinates, and for a revolute joint the index k of
+  // its axis if that is the unit vector e_k (−1 otherwise), which selects the specialised kernels.
+  const SpatialInertia& spatialInertia(int i) const { return spatialInertia_[static_cast<std::size_t>(i)]; }
+  int axisIndex(int i) const { return axisIndex_[static_cast<std::size_t>(i)]; }
+  // Whether jointRotation differs from the identity.
+  bool jointRotated(int i) const { return jointRotated_[static_cast<std::size_t>(i)] != 0; }
+
  private:
   std::vector<TreeBody> bodies_;
+  std::vector<SpatialInertia> spatialInertia_;
+  std::vector<int> axisIndex_;
+  std::vector<char> jointRotated_;
   Eigen::Vector3d gravity_{0.0, 0.0, -9.81};
   int nq_ = 0, nv_ = 0;
 };
 
-// Scratch space, sized once for a model. Quantities are world-frame (see spatial.hpp).
+// Scratch space, sized once for a model.
 struct TreeData {
   explicit TreeData(const KinematicTree& model);
 
+  // World frame (see spatial.hpp), written by forwardKinematics; rnea, crba and aba write only R
+  // and p, and only where they need them (crba always, the others with external forces).
   std::vector<Eigen::Matrix3d> R;      // body orientation
   std::vector<Eigen::Vector3d> p;      // body origin
   std::vector<Eigen::Vector3d> com;    // body CoM
   std::vector<Matrix6d> S;             // motion subspace (first jointDofs columns used)
   std::vector<Matrix6d> I0;            // spatial inertia about O
   std::vector<Vector6d> V, A;          // spatial velocity and acceleration (true, gravity excluded)
-  std::vector<Vector6d> f;             // RNEA: force transmitted by the joint into the body
-  std::vector<Matrix6d> Ic;            // CRBA: composite inertias
+
+  // Body frames (Featherstone's notation; each body's quantities in its own coordinates, about its
+  // origin), written by rnea, crba and aba.
+  std::vector<SpatialTransform> Xup;   // ^iX_λ(i): parent (or world) coordinates → body i
+  std::vector<Vector6d> v, a;          // velocity; acceleration with gravity as a base acceleration
+  std::vector<Vector6d> f;             // rnea: force the joint transmits into the body; aba: pA
+  std::vector<SpatialInertia> Ic;      // crba: composite inertias
+  std::vector<Vector6d> Sw;            // crba: revolute motion subspace in world coordinates
+  std::vector<Matrix6d> IA;            // aba: articulated-body inertias
+  std::vector<Vector6d> c, U;          // aba: velocity product v × S q̇, U = IA S (revolute)
+  Eigen::VectorXd u, Dinv;             // aba: τ − Sᵀ pA and 1 / (Sᵀ U) per revolute coordinate
   Eigen::VectorXd tau;                 // RNEA result (nv)
   Eigen::VectorXd zeroAcceleration;        // nv zeros, so nonLinearEffects needs no allocation
   Eigen::MatrixXd M;                   // CRBA result (nv × nv)
+  Eigen::VectorXd ddq;                 // ABA result (nv)
 };
 
 }  // namespace mechsim::core

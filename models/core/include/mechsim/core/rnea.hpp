@@ -1,8 +1,10 @@
 #pragma once
-// Recursive Newton–Euler inverse dynamics (Featherstone, RBDA §5.3, in ground coordinates):
+// Recursive Newton–Euler inverse dynamics (Featherstone, RBDA §5.3, in body coordinates):
 //   τ = M(q) a + h(q, v) − Σ J_kᵀ f_ext,k
 // For a free-flyer root the first 6 entries are the base wrench [moment about the root origin;
 // force] that the root joint would have to supply (zero for a physically consistent motion).
+// Writes the body-frame part of data (and R, p with fext); world-frame kinematics for Jacobians,
+// energies or point velocities come from forwardKinematics.
 #include "mechsim/core/kinematic_tree.hpp"
 
 namespace mechsim::core {
