@@ -13,6 +13,8 @@ option(MECHSIM_WERROR "Treat warnings in project code as errors" OFF)
 option(MECHSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(MECHSIM_BUILD_TESTS "Build the test suites" ON)
 option(MECHSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+set(MECHSIM_ANCHORS_PREFIX "" CACHE PATH
+    "Install prefix holding RBDL and Pinocchio (built outside this repository); builds bench_core_anchors")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED)

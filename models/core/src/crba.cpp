@@ -17,7 +17,10 @@ const Eigen::MatrixXd& crba(const KinematicTree& model, TreeData& d, const Eigen
     const TreeBody& b = model.body(i);
     const auto k = static_cast<std::size_t>(i);
     // Composite inertias in body coordinates (children have larger indices, so Ic_i is complete).
-    if (b.parent >= 0) d.Ic[static_cast<std::size_t>(b.parent)] += d.Ic[k].transposeTransformed(d.Xup[k]);
+    if (b.parent >= 0)
+      withAxis(d.Xup[k].axis, [&](auto tag) {
+        d.Ic[static_cast<std::size_t>(b.parent)] += d.Ic[k].transposeTransformed<decltype(tag)::value>(d.Xup[k]);
+      });
     const SpatialInertia& Ic = d.Ic[k];
     if (b.joint == JointType::freeFlyer) {
       // Sᵀ Ic S with S = diag(E, E): Ic with world-aligned axes. A free flyer is a root, so this

@@ -40,20 +40,25 @@ void jointTransforms(const KinematicTree& model, TreeData& d, const Eigen::Vecto
     SpatialTransform& X = d.Xup[k];
     switch (b.joint) {
       case JointType::revolute:
-        if (model.jointRotated(i))
+        if (model.jointRotated(i)) {
           X.E.noalias() = revoluteE(model, i, q[b.qIndex]) * b.jointRotation.transpose();
-        else
+          X.axis = -1;
+        } else {
           X.E = revoluteE(model, i, q[b.qIndex]);
+          X.axis = model.axisIndex(i);
+        }
         X.r = b.jointOrigin;
         break;
       case JointType::fixed:
         X.E = b.jointRotation.transpose();
         X.r = b.jointOrigin;
+        X.axis = -1;
         break;
       case JointType::freeFlyer: {
         const Eigen::Quaterniond quat(q[b.qIndex], q[b.qIndex + 1], q[b.qIndex + 2], q[b.qIndex + 3]);
         X.E = quat.normalized().toRotationMatrix().transpose();
         X.r = q.segment<3>(b.qIndex + 4);
+        X.axis = -1;
         break;
       }
     }
@@ -63,7 +68,7 @@ void jointTransforms(const KinematicTree& model, TreeData& d, const Eigen::Vecto
       d.p[k] = X.r;
     } else {
       const auto pk = static_cast<std::size_t>(b.parent);
-      d.R[k].noalias() = d.R[pk] * X.E.transpose();
+      withAxis(X.axis, [&](auto tag) { d.R[k] = X.orientation<decltype(tag)::value>(d.R[pk]); });
       d.p[k] = d.p[pk];
       d.p[k].noalias() += d.R[pk] * X.r;
     }

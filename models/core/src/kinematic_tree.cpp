@@ -125,7 +125,7 @@ TreeData::TreeData(const KinematicTree& model) {
   f.assign(n, Vector6d::Zero());
   Ic.assign(n, SpatialInertia{});
   Sw.assign(n, Vector6d::Zero());
-  IA.assign(n, Matrix6d::Zero());
+  IA.assign(n, ArticulatedInertia::of(SpatialInertia{}));
   c.assign(n, Vector6d::Zero());
   U.assign(n, Vector6d::Zero());
   u = Eigen::VectorXd::Zero(model.nv());

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include "mechsim/core/articulated_inertia.hpp"
 #include "mechsim/core/spatial.hpp"
 #include "mechsim/core/spatial_inertia.hpp"
 #include "mechsim/core/spatial_transform.hpp"
@@ -108,7 +109,7 @@ struct TreeData {
   std::vector<Vector6d> f;             // rnea: force the joint transmits into the body; aba: pA
   std::vector<SpatialInertia> Ic;      // crba: composite inertias
   std::vector<Vector6d> Sw;            // crba: revolute motion subspace in world coordinates
-  std::vector<Matrix6d> IA;            // aba: articulated-body inertias
+  std::vector<ArticulatedInertia> IA;  // aba: articulated-body inertias
   std::vector<Vector6d> c, U;          // aba: velocity product v × S q̇, U = IA S (revolute)
   Eigen::VectorXd u, Dinv;             // aba: τ − Sᵀ pA and 1 / (Sᵀ U) per revolute coordinate
   Eigen::VectorXd tau;                 // RNEA result (nv)

@@ -14,7 +14,7 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 // Motion cross product V ×m M (derivative of a motion vector M moving with velocity V).
-inline Vector6d motionCross(const Vector6d& V, const Vector6d& M) {
+EIGEN_ALWAYS_INLINE Vector6d motionCross(const Vector6d& V, const Vector6d& M) {
   Vector6d r;
   r.head<3>() = V.head<3>().cross(M.head<3>());
   r.tail<3>() = V.head<3>().cross(M.tail<3>()) + V.tail<3>().cross(M.head<3>());
@@ -22,7 +22,7 @@ inline Vector6d motionCross(const Vector6d& V, const Vector6d& M) {
 }
 
 // Force cross product V ×* F.
-inline Vector6d forceCross(const Vector6d& V, const Vector6d& F) {
+EIGEN_ALWAYS_INLINE Vector6d forceCross(const Vector6d& V, const Vector6d& F) {
   Vector6d r;
   r.head<3>() = V.head<3>().cross(F.head<3>()) + V.tail<3>().cross(F.tail<3>());
   r.tail<3>() = V.head<3>().cross(F.tail<3>());

@@ -24,7 +24,7 @@ struct SpatialInertia {
   }
 
   // I v = [Ī ω + h × v; m v − h × ω].
-  Vector6d operator*(const Vector6d& v) const {
+  EIGEN_ALWAYS_INLINE Vector6d operator*(const Vector6d& v) const {
     Vector6d f;
     f.head<3>().noalias() = I * v.head<3>();
     f.head<3>() += h.cross(v.tail<3>());
@@ -41,13 +41,14 @@ struct SpatialInertia {
 
   // Xᵀ I X: this inertia (in B coordinates) in A coordinates, X = ^B X_A (RBDA Table 2.5). With
   // h' = Eᵀ h and h'' = h' + m r: Ī'' = Eᵀ Ī E − [r][h'] − [h''][r].
-  SpatialInertia transposeTransformed(const SpatialTransform& X) const {
+  template <int Axis = -1>
+  EIGEN_ALWAYS_INLINE SpatialInertia transposeTransformed(const SpatialTransform& X) const {
     SpatialInertia s;
     s.m = m;
-    const Eigen::Vector3d hr = X.E.transpose() * h;
+    const Eigen::Vector3d hr = X.rotateBack<Axis>(h);
     s.h = hr + m * X.r;
     // [a][b] = b aᵀ − (a·b) 1.
-    s.I.noalias() = X.E.transpose() * I * X.E;
+    s.I = X.rotateBack<Axis>(I);
     s.I -= hr * X.r.transpose() + X.r * s.h.transpose();
     s.I.diagonal().array() += X.r.dot(hr) + X.r.dot(s.h);
     return s;
