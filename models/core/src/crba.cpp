@@ -37,19 +37,19 @@ const Eigen::MatrixXd& crba(const KinematicTree& model, TreeData& d, const Eigen
     // F = Ic S moves the composite of i's subtree; Sⱼᵀ F for every joint j from i to the root.
     // Rows of ancestors are dot products in world coordinates, so F changes frame only once.
     const Eigen::Vector3d& axis = b.axis;
-    const Eigen::Vector3d n = Ic.I * axis, f = axis.cross(Ic.h);
+    const Eigen::Vector3d n = Ic.I * axis, f = cross(axis, Ic.h);
     d.M(b.vIndex, b.vIndex) = axis.dot(n);
     Vector6d F;
     F.tail<3>().noalias() = d.R[k] * f;
     F.head<3>().noalias() = d.R[k] * n;
-    F.head<3>() += d.p[k].cross(F.tail<3>());
+    F.head<3>() += cross(d.p[k], F.tail<3>());
     for (int j = b.parent; j >= 0; j = model.body(j).parent) {
       const TreeBody& bj = model.body(j);
       if (bj.joint == JointType::revolute) {
         d.M(bj.vIndex, b.vIndex) = d.M(b.vIndex, bj.vIndex) = d.Sw[static_cast<std::size_t>(j)].dot(F);
       } else if (bj.joint == JointType::freeFlyer) {
         // Sᵀ F = [n_O − p × f; f]: the moment about the free flyer's origin.
-        d.M.block<3, 1>(bj.vIndex, b.vIndex) = F.head<3>() - d.p[static_cast<std::size_t>(j)].cross(F.tail<3>());
+        d.M.block<3, 1>(bj.vIndex, b.vIndex) = F.head<3>() - cross(d.p[static_cast<std::size_t>(j)], F.tail<3>());
         d.M.block<3, 1>(bj.vIndex + 3, b.vIndex) = F.tail<3>();
         d.M.block<1, 6>(b.vIndex, bj.vIndex) = d.M.block<6, 1>(bj.vIndex, b.vIndex).transpose();
       }

@@ -53,8 +53,8 @@ Vector6d velocityProduct(const KinematicTree& model, int i, const SpatialTransfo
         c[3 + jj] = -w * v[3 + ii];
       } else {
         const Eigen::Vector3d w = vJ.head<3>();
-        c.head<3>() = v.head<3>().cross(w);
-        c.tail<3>() = v.tail<3>().cross(w);
+        c.head<3>() = cross(v.head<3>(), w);
+        c.tail<3>() = cross(v.tail<3>(), w);
       }
       break;
     case JointType::freeFlyer:

@@ -12,7 +12,7 @@ namespace mechsim::core {
 // [r] M, column by column.
 EIGEN_ALWAYS_INLINE Eigen::Matrix3d crossColumns(const Eigen::Vector3d& r, const Eigen::Matrix3d& M) {
   Eigen::Matrix3d out;
-  for (int c = 0; c < 3; ++c) out.col(c) = r.cross(M.col(c));
+  for (int c = 0; c < 3; ++c) out.col(c) = cross(r, M.col(c));
   return out;
 }
 
@@ -28,23 +28,27 @@ struct ArticulatedInertia {
   }
 
   EIGEN_ALWAYS_INLINE Vector6d operator*(const Vector6d& v) const {
-    Vector6d f;
-    f.head<3>().noalias() = A * v.head<3>() + B * v.tail<3>();
-    f.tail<3>().noalias() = B.transpose() * v.head<3>() + C * v.tail<3>();
-    return f;
+    const Eigen::Vector3d w = v.head<3>(), u = v.tail<3>();
+    const Eigen::Vector3d n = A * w + B * u, f = B.transpose() * w + C * u;
+    Vector6d out;
+    out.head<3>() = n;
+    out.tail<3>() = f;
+    return out;
   }
   // I [a; 0] for an axis a (the U = IA S of a revolute joint); for a = e_k, the k-th column.
   EIGEN_ALWAYS_INLINE Vector6d timesAngular(const Eigen::Vector3d& a) const {
-    Vector6d f;
-    f.head<3>().noalias() = A * a;
-    f.tail<3>().noalias() = B.transpose() * a;
-    return f;
+    const Eigen::Vector3d n = A * a, f = B.transpose() * a;
+    Vector6d out;
+    out.head<3>() = n;
+    out.tail<3>() = f;
+    return out;
   }
   template <int Axis>
   EIGEN_ALWAYS_INLINE Vector6d column() const {
-    Vector6d f;
-    f << A.col(Axis), B.row(Axis).transpose();
-    return f;
+    Vector6d out;
+    out.head<3>() = A.col(Axis);
+    out.tail<3>() = B.row(Axis).transpose();
+    return out;
   }
   // I − w U Uᵀ (the part of I that a joint with U = IA S and w = 1/(Sᵀ U) passes on).
   EIGEN_ALWAYS_INLINE void subtractOuter(const Vector6d& U, double w) {
@@ -53,7 +57,7 @@ struct ArticulatedInertia {
     B.noalias() -= wa * U.tail<3>().transpose();
     C.noalias() -= (w * U.tail<3>()) * U.tail<3>().transpose();
   }
-  ArticulatedInertia& operator+=(const ArticulatedInertia& o) {
+  EIGEN_ALWAYS_INLINE ArticulatedInertia& operator+=(const ArticulatedInertia& o) {
     A += o.A;
     B += o.B;
     C += o.C;

@@ -33,16 +33,17 @@ struct BodyInertia {
 };
 
 struct TreeBody {
-  std::string name;
+  // The topology first: CRBA walks parent, joint and vIndex of every ancestor, one cache line.
   int parent = -1;  // -1: the world
   JointType joint = JointType::revolute;
+  // Filled by addBody: first index of this joint's coordinates in q and in v (-1 if none).
+  int qIndex = -1, vIndex = -1;
+  std::string name;
   std::string jointName;
   Eigen::Vector3d jointOrigin = Eigen::Vector3d::Zero();
   Eigen::Matrix3d jointRotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // revolute only, unit, joint frame
   BodyInertia inertia;
-  // Filled by addBody: first index of this joint's coordinates in q and in v (-1 if none).
-  int qIndex = -1, vIndex = -1;
 };
 
 class KinematicTree {

@@ -13,19 +13,26 @@ namespace mechsim::core {
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
+// a × b, written out and always inlined: the tree algorithms call it a dozen times per body, and
+// GCC does not always inline Eigen's cross into them.
+template <class A, class B>
+EIGEN_ALWAYS_INLINE Eigen::Vector3d cross(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
 // Motion cross product V ×m M (derivative of a motion vector M moving with velocity V).
 EIGEN_ALWAYS_INLINE Vector6d motionCross(const Vector6d& V, const Vector6d& M) {
   Vector6d r;
-  r.head<3>() = V.head<3>().cross(M.head<3>());
-  r.tail<3>() = V.head<3>().cross(M.tail<3>()) + V.tail<3>().cross(M.head<3>());
+  r.head<3>() = cross(V.head<3>(), M.head<3>());
+  r.tail<3>() = cross(V.head<3>(), M.tail<3>()) + cross(V.tail<3>(), M.head<3>());
   return r;
 }
 
 // Force cross product V ×* F.
 EIGEN_ALWAYS_INLINE Vector6d forceCross(const Vector6d& V, const Vector6d& F) {
   Vector6d r;
-  r.head<3>() = V.head<3>().cross(F.head<3>()) + V.tail<3>().cross(F.tail<3>());
-  r.tail<3>() = V.head<3>().cross(F.tail<3>());
+  r.head<3>() = cross(V.head<3>(), F.head<3>()) + cross(V.tail<3>(), F.tail<3>());
+  r.tail<3>() = cross(V.head<3>(), F.tail<3>());
   return r;
 }
 

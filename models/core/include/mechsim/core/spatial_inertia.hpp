@@ -27,8 +27,8 @@ struct SpatialInertia {
   EIGEN_ALWAYS_INLINE Vector6d operator*(const Vector6d& v) const {
     Vector6d f;
     f.head<3>().noalias() = I * v.head<3>();
-    f.head<3>() += h.cross(v.tail<3>());
-    f.tail<3>() = m * v.tail<3>() - h.cross(v.head<3>());
+    f.head<3>() += cross(h, v.tail<3>());
+    f.tail<3>() = m * v.tail<3>() - cross(h, v.head<3>());
     return f;
   }
 

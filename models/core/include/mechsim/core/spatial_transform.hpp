@@ -90,14 +90,16 @@ struct SpatialTransform {
   template <int Axis = -1>
   EIGEN_ALWAYS_INLINE Vector6d applyMotion(const Vector6d& m) const {
     Vector6d out;
-    out << rotate<Axis>(m.head<3>()), rotate<Axis>(m.tail<3>() - r.cross(m.head<3>()));
+    out.head<3>() = rotate<Axis>(m.head<3>());
+    out.tail<3>() = rotate<Axis>(m.tail<3>() - cross(r, m.head<3>()));
     return out;
   }
   // ^B X_A* f: a force from A to B coordinates, [E (n − r × f); E f].
   template <int Axis = -1>
   EIGEN_ALWAYS_INLINE Vector6d applyForce(const Vector6d& f) const {
     Vector6d out;
-    out << rotate<Axis>(f.head<3>() - r.cross(f.tail<3>())), rotate<Axis>(f.tail<3>());
+    out.head<3>() = rotate<Axis>(f.head<3>() - cross(r, f.tail<3>()));
+    out.tail<3>() = rotate<Axis>(f.tail<3>());
     return out;
   }
   // ^A X_B* f = (^B X_A)ᵀ f: a force from B back to A coordinates, [Eᵀ n + r × Eᵀ f; Eᵀ f].
@@ -105,7 +107,8 @@ struct SpatialTransform {
   EIGEN_ALWAYS_INLINE Vector6d applyTransposeForce(const Vector6d& f) const {
     const Eigen::Vector3d force = rotateBack<Axis>(Eigen::Vector3d(f.tail<3>()));
     Vector6d out;
-    out << rotateBack<Axis>(Eigen::Vector3d(f.head<3>())) + r.cross(force), force;
+    out.head<3>() = rotateBack<Axis>(Eigen::Vector3d(f.head<3>())) + cross(r, force);
+    out.tail<3>() = force;
     return out;
   }
 };
