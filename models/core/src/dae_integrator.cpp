@@ -6,10 +6,10 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include "mechsim/core/eigen_dense_lu.hpp"
-
 #include <cstdlib>
 #include <sstream>
+
+#include "mechsim/core/eigen_dense_lu.hpp"
 
 namespace mechsim::core {
 
