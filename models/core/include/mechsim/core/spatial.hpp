@@ -3,7 +3,8 @@
 // world origin O as reference point:
 //   motion  V = [ω; v_O]   (v_O: velocity of the body point that is momentarily at O)
 //   force   F = [n_O; f]   (n_O: moment about O)
-// Everything is summed in one frame, so the tree algorithms need no frame transforms between bodies.
+// forwardKinematics and the Jacobians work in this frame. The cross products below are the same in
+// any coordinates; rnea, crba and aba also use them on body-frame vectors (spatial_transform.hpp).
 #include <Eigen/Core>
 
 #include "mechsim/core/rotations.hpp"

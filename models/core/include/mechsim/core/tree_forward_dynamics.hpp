@@ -1,6 +1,7 @@
 #pragma once
 // Forward dynamics by the mass matrix: a = M(q)⁻¹ (τ − h(q, v) + Σ Jᵀ f_ext), CRBA + RNEA(a = 0)
-// + Cholesky, O(n²)–O(n³) but exact and simple; cheap for trees of a few dozen joints.
+// + Cholesky, O(n²)–O(n³) but exact and simple; cheap for trees of a few dozen joints. aba.hpp has
+// the O(n) articulated-body algorithm, faster and (on ill-conditioned M) more accurate.
 #include <Eigen/Cholesky>
 
 #include "mechsim/core/kinematic_tree.hpp"
