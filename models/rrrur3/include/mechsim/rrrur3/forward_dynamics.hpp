@@ -72,7 +72,7 @@ struct PlantOptions {
   double maxStepSize = 0.0;  // 0: the communication step
   // §8.4 as written re-initialises IDA consistently whenever τ changes (ZOH inputs jump at every
   // step). A held input only changes the residual, so by default IDA continues through the jump
-  // (its error test handles it): the same result to 1e-8, several times faster.
+  // (its error test handles it): on the trocar 1.6x faster, the platform within 4e-7 m.
   bool restartOnInputChange = false;
   double jacobianReuseCjChange = 0.25;  // core::DaeOptions::jacobianReuseCjChange (the plant uses 0.9)
 };
