@@ -13,7 +13,7 @@
 # loop the smallest margin is 0.17 mm (at t = 0.829 s), so the default sole holds throughout, narrowly.
 # The plant warns once, at t0: the upright pelvis is the ZYZ singularity (theta_c = 0, spec §7), where
 # pelvis.psi = 0 and pelvis.phi.dot/theta.dot/psi.dot are NaN (not recorded; quaternion and omega are).
-# Torques (issue 11): between the support exchanges they are as smooth as those of the planned motion
+# Torques: between the support exchanges they are as smooth as those of the planned motion
 # (mean |second difference| / |first difference| 0.020 per 1 ms row; one-step loop gain
 # -(kd h + kp h^2/2) = -0.04, far from the -1 of an oscillation); at the exchanges they jump with the
 # planned torques (~810 N.m summed over the joints: the weld moves to the other foot and the pendulum

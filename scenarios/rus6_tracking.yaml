@@ -1,4 +1,4 @@
-# rus6 closed-loop tracking of the RUS thesis trajectory (rus6.md §4.4; issue 3): the 10 s quintic
+# rus6 closed-loop tracking of the RUS thesis trajectory (rus6.md §4.4): the 10 s quintic
 # from (0, 0, 0.3) m, beta = 0 to (0.07, 0.15, 0.25) m, beta = (15, 30, 5) deg; a task-space PD with
 # feedforward (kp = 400 1/s2, kd = 40 1/s) on x, y, z and the Z-Y-Z angles gives the commanded
 # platform acceleration; rus6.inverse_dynamics turns the measured pose and rates with that

@@ -1,4 +1,4 @@
-// Two threads on shipped scenarios (issue 11 §4). Every iteration runs the scenario for its first
+// Two threads on shipped scenarios. Every iteration runs the scenario for its first
 // second on one thread and then on two (RunOptions default: the master decides per step whether
 // the second thread pays) and reports:
 //   t1_s, t2_s   wall time of each run;

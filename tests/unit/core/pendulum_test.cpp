@@ -212,7 +212,7 @@ TEST(CartesianPendulum, AccelerationsAtRestAreGravityAlongTheTangent) {
 TEST(CartesianPendulum, LargeSwingOverTenSecondsMatchesTheExactPeriod) {
   const PendulumRun run = runPendulum();
   const double exactPeriod = 4.0 * std::sqrt(kLength / kGravity) * ellipticK(std::sin(kTheta0 / 2));
-  // Acceptance figures of the issue (over 10 s).
+  // Acceptance figures (over 10 s).
   EXPECT_LT(run.maxConstraintResidual, 1e-8);
   EXPECT_LT(run.maxRelativeEnergyDrift, 1e-6);
   ASSERT_GE(run.crossings.size(), 4u) << "expected a crossing every half period (" << exactPeriod / 2 << " s)";

@@ -1,5 +1,5 @@
 #pragma once
-// The 30-joint reference chain of issue 5, for comparing figures with other libraries: revolute
+// The 30-joint reference chain, for comparing figures with other libraries: revolute
 // axes cycling z, y, x; joint i at (0, 0, −0.5) in its parent's frame (joint 0 at the origin);
 // bodies of 1 kg, CoM (0, 0, −0.25), inertia diag(0.02, 0.02, 0.005) about it; g = (0, 0, −9.81);
 // q_i = 0.3 sin(0.7 i + 0.1), q̇_i = 0.5 cos(0.3 i), q̈_i = 0.2 sin(1.3 i + 0.5).

@@ -143,7 +143,7 @@ TEST(HumanoidForwardDynamics, InverseDynamicsTorquesReproduceTheGaitAcceleration
     sys.setSupport(st, StanceWeld(m).pose(d, st));
     Eigen::VectorXd vdot, lambda;
     dae.accelerations(t, ref.q, ref.v, ref.r.tau, vdot, lambda);
-    // 1e-8 relative (issue 5): a 36 x 36 KKT solve of a well-conditioned system.
+    // 1e-8 relative: a 36 x 36 KKT solve of a well-conditioned system.
     EXPECT_LT((vdot - ref.a).cwiseAbs().maxCoeff(), 1e-8 * ref.a.cwiseAbs().maxCoeff()) << t;
     const core::Vector6d w = sys.groundWrench(ref.q, lambda);
     const ContactWrench& cw = ref.r.foot[static_cast<int>(st)];

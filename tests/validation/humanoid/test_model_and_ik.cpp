@@ -121,7 +121,7 @@ TEST_P(IkRoundTrip, RandomReachable3DPoses) {
     for (int i = 0; i < kJoints; ++i) diff[i] = std::remainder(diff[i], 2 * M_PI);
     worst = std::max(worst, diff.cwiseAbs().maxCoeff());
   }
-  // Closed form (acos/asin/atan2 of FK output): 1e-12 rad is the bound; acos near its
+  // Closed form (acos/asin/atan2 of FK output): 1e-12 rad is the required bound; acos near its
   // ends loses digits, which the θ_76 ∈ [0.2, 2.4] sampling keeps away from.
   EXPECT_LT(worst, 1e-12);
 }

@@ -110,7 +110,7 @@ Differences meanDifferences(const std::vector<std::vector<double>>& columns, con
   return {s1 / static_cast<double>(n1), s2 / static_cast<double>(n2)};
 }
 
-// Issue 11: no chatter. The walk's closed-loop torques id.tau, per 1 ms row, against the law of
+// No chatter. The walk's closed-loop torques id.tau, per 1 ms row, against the law of
 // walk_loop.hpp and against the torques of the planned motion alone (the same inverse dynamics on
 // the reference, open loop).
 void expectTorquesWithoutChatter(const Results& r) {
@@ -211,7 +211,7 @@ TEST(HumanoidWalkScenario, TracksTheBalancedGaitWithTheZmpInsideTheSoleAndSmooth
     const auto ref = r.values(header), plant = r.values("plant." + joint);
     for (std::size_t i = 0; i < t.size(); ++i) worst = std::max(worst, std::abs(ref[i] - plant[i]));
   }
-  // Issue 5: tracking error below 1e-3 rad on every joint, throughout.
+  // Tracking error below 1e-3 rad on every joint, throughout.
   EXPECT_LT(worst, 1e-3);
   const auto leftStance = r.values("plant.left.stance [1]");
   const auto zx = r.values("plant.zmp.x [m]"), zy = r.values("plant.zmp.y [m]");

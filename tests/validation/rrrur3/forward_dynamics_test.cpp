@@ -282,7 +282,7 @@ TEST(Rrrur3ForwardDynamics, V25_EnergyIsConservedWithoutGravityLoadOrTorque) {
   const PathState s = pathState(model, thesisTrajectory(), 2.5);
   const double e0 = system.energy(s.q, s.qd);
   const RunResult r = integrate(system, [](double, const JointVector&, const JointVector&) { return Vector6d::Zero(); },
-                                0.0, 1.0, s.q, s.qd, 0.1);  // 1 s (issue), longer than V25's 0.2 s
+                                0.0, 1.0, s.q, s.qd, 0.1);  // 1 s, longer than V25's 0.2 s
   // With rtol 1e-10 the BDF energy error stays near 1e-8 relative: 1e-6 (spec).
   EXPECT_LE(std::abs(system.energy(r.q, r.v) - e0), 1e-6 * e0);
   EXPECT_GT(e0, 0.0);

@@ -52,7 +52,7 @@ Rows run(const char* scenario, double sanitizedStop) {
   return rows;
 }
 
-TEST(Rrrur3Scenarios, TrocarTrackingStaysWithinTheIssueBounds) {
+TEST(Rrrur3Scenarios, TrocarTrackingStaysWithinTheSpecBounds) {
   const Rows r = run("rrrur3_trocar.yaml", 0.5);
   ASSERT_EQ(r.rows().size(), mechsim::test::kSanitizedBuild ? 501u : 5001u);  // 5 s at 1 ms, plus t = 0
   // Issue bounds: 1e-4 m and 1e-3 rad (measured about 2e-5 m and 2e-4 rad: the 1 ms torque hold).
@@ -64,7 +64,7 @@ TEST(Rrrur3Scenarios, TrocarTrackingStaysWithinTheIssueBounds) {
 TEST(Rrrur3Scenarios, StaticHoldAgreesWithStatics) {
   const Rows r = run("rrrur3_static_hold.yaml", 0.5);
   ASSERT_EQ(r.rows().size(), mechsim::test::kSanitizedBuild ? 501u : 2001u);
-  EXPECT_LT(r.maxAbs("id.tracking_error.position"), 1e-8);  // issue: within 1e-8 m over 2 s
+  EXPECT_LT(r.maxAbs("id.tracking_error.position"), 1e-8);  // within 1e-8 m over 2 s
   // PD correction torque − feedforward (= statics) below 1e-6 of the static torque, per actuator.
   const auto tau = r.columns("id.chain"), ff = r.columns("id.feedforward.");
   ASSERT_EQ(tau.size(), 6u);

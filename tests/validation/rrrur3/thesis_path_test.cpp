@@ -145,7 +145,7 @@ TEST(Rrrur3ThesisPath, PowerOfActuatorsAndLoadEqualsEnergyRate) {
     scale.push_back(std::abs(dEdt) + std::abs(power));
   }
   // dE/dt by central difference (h = 1e-4 s): truncation h²/6 |E'''| and round-off 1e-16·E/h ≈ 1e-12 W
-  // against powers of O(0.01 W): 1e-6 of the largest power (issue).
+  // against powers of O(0.01 W): 1e-6 of the largest power.
   const double largest = *std::max_element(scale.begin(), scale.end());
   EXPECT_LT(*std::max_element(error.begin(), error.end()), 1e-6 * largest);
 }

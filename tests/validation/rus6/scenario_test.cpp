@@ -1,4 +1,4 @@
-// scenarios/rus6_tracking.yaml run by the `mechsim` program (issue 3): the computed-torque loop
+// scenarios/rus6_tracking.yaml run by the `mechsim` program: the computed-torque loop
 // tracks the thesis trajectory within 1e-4 m and 1e-3 rad over 10 s (the scenario's
 // tracking.pose_error outputs, checked against the recorded poses) and keeps the constraints; the
 // results are bit-identical on one and on two threads (§10 test 23).
@@ -78,7 +78,7 @@ Csv runScenario(int threads, const std::string& stop = "") {
   return csv;
 }
 
-TEST(Rus6Scenario, TrackingStaysWithinTheIssueBounds) {
+TEST(Rus6Scenario, TrackingStaysWithinTheSpecBounds) {
   // The whole 10 s, or 1 s under the sanitizers (test/horizon.hpp).
   const Csv two = mechsim::test::kSanitizedBuild ? runScenario(2, "1") : runScenario(2);
   ASSERT_EQ(two.rows.size(), mechsim::test::kSanitizedBuild ? 1001u : 10001u);  // at 1 ms
