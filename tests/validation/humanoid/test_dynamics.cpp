@@ -42,7 +42,7 @@ TEST(HumanoidNoc, AgreesWithRneaIn3DWithFootWrench) {
     fext[static_cast<std::size_t>(toes)] = core::spatialForceAt(noc.data().com[static_cast<std::size_t>(toes)],
                                                                 wE.segment<3>(6 * toes), wE.segment<3>(6 * toes + 3));
     const Eigen::VectorXd tau = core::rnea(model.tree(), d, s.q, s.v, s.a, &fext);
-    // Two formulations summing O(100) N·m terms: the issue asks 1e-9 relative; round-off is ~1e-13.
+    // Two formulations summing O(100) N·m terms: required 1e-9 relative; round-off is ~1e-13.
     EXPECT_LT(relativeError(b, tau), 1e-9) << trial;
     // V14: I = TᵀMT equals the CRBA mass matrix (and is therefore SPD).
     EXPECT_LT((noc.generalizedInertia() - core::crba(model.tree(), d, s.q)).cwiseAbs().maxCoeff(), 1e-12);

@@ -1,5 +1,5 @@
 // The rrrur3 scenarios run end to end through the host (plugins loaded from the build's plugin
-// folder) and meet the bounds the issue states.
+// folder) and meet the required bounds.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -55,7 +55,7 @@ Rows run(const char* scenario, double sanitizedStop) {
 TEST(Rrrur3Scenarios, TrocarTrackingStaysWithinTheSpecBounds) {
   const Rows r = run("rrrur3_trocar.yaml", 0.5);
   ASSERT_EQ(r.rows().size(), mechsim::test::kSanitizedBuild ? 501u : 5001u);  // 5 s at 1 ms, plus t = 0
-  // Issue bounds: 1e-4 m and 1e-3 rad (measured about 2e-5 m and 2e-4 rad: the 1 ms torque hold).
+  // Bounds: 1e-4 m and 1e-3 rad (measured about 2e-5 m and 2e-4 rad: the 1 ms torque hold).
   EXPECT_LT(r.maxAbs("id.tracking_error.position"), 1e-4);
   EXPECT_LT(r.maxAbs("id.tracking_error.orientation"), 1e-3);
   EXPECT_LT(r.maxAbs("plant.constraint_residual"), 1e-8);  // spec V24 order

@@ -1,6 +1,6 @@
 // The thesis path (§9) through IK, statics and inverse dynamics: reachability and continuity on the
 // default branch, rate IK against differences, the structural identities, agreement of the three
-// dynamics formulations and the power balance (V8, V10, V11, V13, issue tests).
+// dynamics formulations and the power balance (V8, V10, V11, V13).
 #include <gtest/gtest.h>
 
 #include "mechsim/rrrur3/forward_dynamics.hpp"
