@@ -85,7 +85,7 @@ TEST(Rus6ClosedLoop, ComputedTorqueTracksTheThesisTrajectory) {
     EXPECT_EQ(r.branchChanges, 0) << modeName(mode) << ": a crank changed its branch sigma_i";
     // At each restart the plant's λ comes from [M −Jᵀ; J 0] under the held torque; inverse ↔ forward
     // consistency makes it the F9 the inverse dynamics computed for that torque (1e-8 relative, as
-    // the inverse ↔ forward test).
+    // the inverse ↔ forward test).
     EXPECT_LE(r.forceGap, 1e-8 * r.forceScale) << modeName(mode);
     // And it follows the trajectory's own F9(t): the gap is the PD correction's force, of the order
     // of K_p·(tracking error)·mass, here < 1e-3 of the largest joint force.

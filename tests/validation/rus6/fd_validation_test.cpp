@@ -1,4 +1,4 @@
-// Forward dynamics integrated by IDA (spec §10 tests 19–22 and the forward-dynamics
+// Forward dynamics integrated by IDA (spec §10 tests 19–22 and the forward-dynamics
 // tests): energy conservation, energy = work, constraint drift, holding torques at home, and the
 // inverse → forward round trip along the thesis trajectory.
 #include <gtest/gtest.h>

@@ -112,7 +112,7 @@ TEST(Rus6Scenario, TrackingStaysWithinTheSpecBounds) {
   }
   EXPECT_LT(gapPosition, 1e-12);
   EXPECT_LT(gapRotation, 1e-12);
-  // The bounds for the README demo, and those of spec §10 test 22 (measured 1.8e-6 m and
+  // The bounds for the README demo, and those of spec §10 test 22 (measured 1.8e-6 m and
   // 5.3e-6 rad with this Z-Y-Z PD; closed_loop_test.cpp runs the spec's rotation-vector PD).
   EXPECT_LT(position, 1e-4);
   EXPECT_LT(orientation, 1e-3);
