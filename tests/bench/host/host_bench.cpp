@@ -22,12 +22,6 @@ namespace {
 
 using namespace mechsim::host;
 
-class NullSink : public ResultSink {
- public:
-  void begin(const std::vector<std::string>&) override {}
-  void row(double, const std::vector<double>& values) override { benchmark::DoNotOptimize(values.data()); }
-};
-
 const PluginRegistry& plugins() {
   static const PluginRegistry registry({MECHSIM_HOST_FIXTURE_DIR});
   return registry;
@@ -51,7 +45,7 @@ void MasterOverhead(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   constexpr int kSteps = 2000;
   const Scenario scenario = parseScenario(ring(n, kSteps), "ring.yaml");
-  NullSink sink;
+  DiscardSink sink;
   for (auto _ : state) {
     state.PauseTiming();
     Diagram d = Diagram::build(scenario, plugins());
@@ -70,7 +64,7 @@ int stepsFor(long work) { return static_cast<int>(std::clamp(3000000L / std::max
 // Wall time of one run; `parallel` gets the fraction of steps on more than one thread.
 double seconds(const Scenario& scenario, unsigned n, double& parallel) {
   Diagram d = Diagram::build(scenario, plugins());
-  NullSink sink;
+  DiscardSink sink;
   const auto start = std::chrono::steady_clock::now();
   const RunStatistics s = runDiagram(d, sink, threads(n));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

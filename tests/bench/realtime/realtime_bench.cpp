@@ -18,12 +18,6 @@ namespace {
 
 namespace host = mechsim::host;
 
-class NullSink final : public host::ResultSink {
- public:
-  void begin(const std::vector<std::string>&) override {}
-  void row(double, const std::vector<double>&) override {}
-};
-
 // `overrides` as `mechsim run --set`.
 void runScenario(benchmark::State& state, const char* file, std::initializer_list<const char*> overrides = {}) {
   static const host::PluginRegistry plugins({std::filesystem::path(MECHSIM_BUILD_PLUGIN_DIR)});
@@ -33,7 +27,7 @@ void runScenario(benchmark::State& state, const char* file, std::initializer_lis
   double wall = 0.0;
   for (auto _ : state) {
     host::Diagram d = host::Diagram::build(scenario, plugins);
-    NullSink sink;
+    host::DiscardSink sink;
     host::RunOptions options;
     options.threads = 1;
     const auto t0 = std::chrono::steady_clock::now();

@@ -24,12 +24,6 @@ namespace {
 
 using namespace mechsim::host;
 
-class NullSink : public ResultSink {
- public:
-  void begin(const std::vector<std::string>&) override {}
-  void row(double, const std::vector<double>& values) override { benchmark::DoNotOptimize(values.data()); }
-};
-
 const PluginRegistry& plugins() {
   static const PluginRegistry registry(PluginRegistry::defaultSearchPath());
   return registry;
@@ -42,7 +36,7 @@ struct Timed {
 
 Timed runOnce(const Scenario& scenario, unsigned threads) {
   Diagram d = Diagram::build(scenario, plugins());
-  NullSink sink;
+  DiscardSink sink;
   RunOptions options;
   options.threads = threads;
   options.timeComponents = threads == 1;

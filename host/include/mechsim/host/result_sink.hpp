@@ -13,4 +13,11 @@ class ResultSink {
   virtual void row(double time, const std::vector<double>& values) = 0;
 };
 
+// Keeps nothing: for benchmarks that time the run, not the recording.
+class DiscardSink final : public ResultSink {
+ public:
+  void begin(const std::vector<std::string>&) override {}
+  void row(double, const std::vector<double>&) override {}
+};
+
 }  // namespace mechsim::host
