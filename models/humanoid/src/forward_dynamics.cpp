@@ -91,6 +91,9 @@ void HumanoidForwardDynamics::initialize(double t0, const Eigen::VectorXd& q, co
   initialProjection_.time = t0;
   if (stance) initialProjection_.stance = *stance;
   reinitialize(t0, q0, projectVelocity(q0, v, initialProjection_));
+  // The torques of the first step are computed from the outputs of this state (they are rarely u):
+  // the first step restarts with consistent v̇, λ under the torques it actually gets.
+  restartPending_ = true;
 }
 
 Eigen::VectorXd HumanoidForwardDynamics::projectVelocity(const Eigen::VectorXd& q, const Eigen::VectorXd& v,

@@ -100,7 +100,7 @@ class HumanoidForwardDynamics {
   double initialPositionCorrection_ = 0.0;
   mutable core::TreeData data_;
   // Restart IDA from consistent values of (q, ν) under the input held at the next advanceTo: after
-  // a support exchange (the input about to come is that of the new support), saveState and
+  // initialize, after a support exchange (the input about to come is that of the new support), saveState and
   // restoreState. Otherwise IDA continues across input changes.
   mutable bool restartPending_ = false;
 };
