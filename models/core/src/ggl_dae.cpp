@@ -100,26 +100,63 @@ void GglDae::jacobian(double t, double cj, ConstVectorRef y, ConstVectorRef yp, 
   J.block(0, differential + nc_, nq_, nc_) = phiQ_.transpose();
 }
 
-void GglDae::accelerations(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u,
-                           Eigen::VectorXd& vdot, Eigen::VectorXd& lambda) const {
+Eigen::VectorXd GglDae::solveSaddlePoint(ConstVectorRef q, const Eigen::VectorXd& rhs) const {
   Eigen::MatrixXd M, phiQ, J;
   system_.massMatrix(q, M);
   system_.constraintJacobians(q, phiQ, J);
-  Eigen::VectorXd rhs(nv_ + nc_), bias(nv_);
-  system_.motionResidual(t, q, v, Eigen::VectorXd::Zero(nv_), u, bias);  // h − B u
-
-  Eigen::VectorXd jdotV(nc_);
-  system_.jacobianRateTimesVelocity(q, v, jdotV);
-
+  // Schur complement: M x = a + Jᵀ λ with S λ = b − J M⁻¹ a, S = J M⁻¹ Jᵀ. Two Cholesky
+  // factorisations (nv and nc) instead of a pivoting LU of the whole (nv + nc) matrix.
+  const Eigen::LLT<Eigen::MatrixXd> mass(M);
+  if (mass.info() == Eigen::Success) {
+    const Eigen::MatrixXd MinvJt = mass.solve(J.transpose());
+    const Eigen::LLT<Eigen::MatrixXd> schur(J * MinvJt);
+    constexpr double kIllConditioned = 1e-12;  // dependent constraints: S (nearly) singular
+    if (schur.info() == Eigen::Success && (nc_ == 0 || schur.rcond() > kIllConditioned)) {
+      const Eigen::VectorXd Minva = mass.solve(rhs.head(nv_));
+      Eigen::VectorXd x(nv_ + nc_);
+      x.tail(nc_) = schur.solve(rhs.tail(nc_) - J * Minva);
+      x.head(nv_) = Minva + MinvJt * x.tail(nc_);
+      return x;
+    }
+  }
+  // A massless body or dependent constraints: the saddle-point matrix itself, full pivoting.
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(nv_ + nc_, nv_ + nc_);
   K.topLeftCorner(nv_, nv_) = M;
   K.topRightCorner(nv_, nc_) = -J.transpose();
   K.bottomLeftCorner(nc_, nv_) = J;
+  return K.fullPivLu().solve(rhs);
+}
+
+void GglDae::accelerations(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u,
+                           Eigen::VectorXd& vdot, Eigen::VectorXd& lambda) const {
+  Eigen::VectorXd rhs(nv_ + nc_), bias(nv_);
+  system_.motionResidual(t, q, v, Eigen::VectorXd::Zero(nv_), u, bias);  // h − B u
+  Eigen::VectorXd jdotV(nc_);
+  system_.jacobianRateTimesVelocity(q, v, jdotV);
   rhs.head(nv_) = -bias;
   rhs.tail(nc_) = -jdotV;
-  const Eigen::VectorXd x = K.fullPivLu().solve(rhs);
+  const Eigen::VectorXd x = solveSaddlePoint(q, rhs);
   vdot = x.head(nv_);
   lambda = x.tail(nc_);
+}
+
+void GglDae::inputJump(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef uBefore, ConstVectorRef uAfter,
+                       Eigen::VectorXd& valueJump, Eigen::VectorXd& rateJump, Eigen::VectorXd& curvatureJump) const {
+  // The saddle-point system is linear in u: [M −Jᵀ; J 0] (Δv̇, Δλ) = (−Δ(h − B u), 0).
+  Eigen::VectorXd before(nv_), after(nv_), rhs = Eigen::VectorXd::Zero(nv_ + nc_);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nv_);
+  system_.motionResidual(t, q, v, zero, uBefore, before);
+  system_.motionResidual(t, q, v, zero, uAfter, after);
+  rhs.head(nv_) = before - after;
+  const Eigen::VectorXd jump = solveSaddlePoint(q, rhs), dvdot = jump.head(nv_);
+  valueJump = Eigen::VectorXd::Zero(size());
+  valueJump.segment(nq_ + nv_, nc_) = jump.tail(nc_);
+  rateJump = Eigen::VectorXd::Zero(size());
+  curvatureJump = Eigen::VectorXd::Zero(size());
+  rateJump.segment(nq_, nv_) = dvdot;
+  Eigen::VectorXd dqddot(nq_);
+  system_.positionRate(q, dvdot, dqddot);  // q̈ = d/dt (G v) jumps by G Δv̇ (G is linear in v)
+  curvatureJump.head(nq_) = dqddot;
 }
 
 void GglDae::consistentValues(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u,

@@ -116,7 +116,6 @@ TreeData::TreeData(const KinematicTree& model) {
   p.assign(n, Eigen::Vector3d::Zero());
   com.assign(n, Eigen::Vector3d::Zero());
   S.assign(n, Matrix6d::Zero());
-  I0.assign(n, Matrix6d::Zero());
   V.assign(n, Vector6d::Zero());
   A.assign(n, Vector6d::Zero());
   Xup.assign(n, SpatialTransform{});

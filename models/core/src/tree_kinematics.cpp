@@ -40,7 +40,6 @@ void run(const KinematicTree& model, TreeData& d, const Eigen::VectorXd& q, cons
       }
     }
     d.com[k] = d.p[k] + d.R[k] * b.inertia.com;
-    d.I0[k] = spatialInertiaAtOrigin(b.inertia.mass, d.com[k], d.R[k] * b.inertia.inertia * d.R[k].transpose());
     if (level == Level::position) continue;
 
     const Vector6d Vp = root ? Vector6d::Zero() : d.V[pk];

@@ -127,7 +127,12 @@ void HumanoidForwardDynamics::reinitialize(double t, Eigen::VectorXd q, Eigen::V
 void HumanoidForwardDynamics::setInput(const Eigen::VectorXd& u) {
   if (u.size() != kJoints) throw core::InvalidInputError("humanoid forward dynamics: u needs 22 joint torques");
   inputFunction_ = nullptr;
-  u_ = u;  // only the residual changes: IDA continues (its error test absorbs the jump)
+  if (ida_ && !restartPending_ && u != u_) {  // IDA continues across the jump of v̇ (and q̈)
+    Eigen::VectorXd valueJump, rateJump, curvatureJump;
+    dae_.inputJump(time(), q(), v(), u_, u, valueJump, rateJump, curvatureJump);
+    ida_->continueAcrossJump(valueJump, rateJump, curvatureJump);
+  }
+  u_ = u;
 }
 
 void HumanoidForwardDynamics::setInputFunction(InputFunction f) {

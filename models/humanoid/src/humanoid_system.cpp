@@ -31,8 +31,10 @@ void HumanoidSystem::setSupport(std::optional<Side> stance, const WeldTarget& ta
 }
 
 void HumanoidSystem::kinematics(core::ConstVectorRef q) const {
+  if (kinematicsQ_.size() == q.size() && kinematicsQ_ == q) return;
   qv_ = q;
   core::forwardKinematics(model_.tree(), data_, qv_);
+  kinematicsQ_ = q;
 }
 
 void HumanoidSystem::positionRate(core::ConstVectorRef q, core::ConstVectorRef v, core::VectorRef qdot) const {
@@ -85,6 +87,7 @@ void HumanoidSystem::motionResidual(double, core::ConstVectorRef q, core::ConstV
 
 void HumanoidSystem::massMatrix(core::ConstVectorRef q, Eigen::MatrixXd& M) const {
   qv_ = q;
+  kinematicsQ_.resize(0);  // crba writes R and p its own way
   M = core::crba(model_.tree(), data_, qv_);
 }
 
@@ -96,6 +99,7 @@ void HumanoidSystem::jacobianRateTimesVelocity(core::ConstVectorRef q, core::Con
   vv_ = v;
   av_.setZero();
   core::forwardKinematics(model_.tree(), data_, qv_, vv_, av_);
+  kinematicsQ_ = q;
   const core::Vector6d bias = weld_.velocityProduct(data_, *stance_);
   const Eigen::Matrix3d E = weld_.pose(data_, *stance_).Q * target_.Q.transpose();
   const Eigen::Vector3d w = data_.V[static_cast<std::size_t>(model_.leg(*stance_).toes)].head<3>();
@@ -109,6 +113,7 @@ double HumanoidSystem::energy(core::ConstVectorRef q, core::ConstVectorRef v) co
   qv_ = q;
   vv_ = v;
   core::forwardKinematics(model_.tree(), data_, qv_, vv_);
+  kinematicsQ_ = q;
   return core::kineticEnergy(model_.tree(), data_) + core::potentialEnergy(model_.tree(), data_);
 }
 

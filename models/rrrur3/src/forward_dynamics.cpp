@@ -127,6 +127,7 @@ void Plant::restart(const Vector6d& tau) {
     o.maxStepSize = options_.maxStepSize;
     o.initialStepSize = options_.initialStepSize;
     o.jacobianReuseCjChange = options_.jacobianReuseCjChange;
+    o.newtonConvergenceCoefficient = options_.newtonConvergenceCoefficient;
     o.residualsPerJacobian = dae_.jacobianResidualEvaluations();
     integrator_ = std::make_unique<core::DaeIntegrator>(
         dae_.size(), [this](double t, core::ConstVectorRef yy, core::ConstVectorRef yyp, core::VectorRef rr) {
@@ -145,7 +146,13 @@ void Plant::restart(const Vector6d& tau) {
 void Plant::step(double h, const Vector6d& tau) {
   if (!(h > 0.0) || !tau.allFinite()) throw core::InvalidInputError("rrrur3 plant: need h > 0 and finite torques");
   const double t = t_ + h;
-  if (!running_ || (tau != tau_ && options_.restartOnInputChange)) restart(tau);
+  if (!running_ || (tau != tau_ && options_.restartOnInputChange)) {
+    restart(tau);
+  } else if (tau != tau_) {  // IDA continues across the jump of q̈ and λ
+    Eigen::VectorXd valueJump, rateJump, curvatureJump;
+    dae_.inputJump(t_, q_, v_, tau_, tau, valueJump, rateJump, curvatureJump);
+    integrator_->continueAcrossJump(valueJump, rateJump, curvatureJump);
+  }
   tau_ = tau;  // read by the residual
   integrator_->advanceTo(t);
   t_ = integrator_->time();

@@ -71,6 +71,10 @@ struct DaeOptions {
   // the rus6 tracking scenario: 1.02 IDA steps and 0.001 Jacobians per communication step instead of
   // 9.9 and 4.7 (README, "Forward-dynamics speed"). Must lie in [0, 1).
   double jacobianReuseCjChange = 0.25;
+  // IDASetNonlinConvCoef: Newton stops when its next correction is estimated below this fraction of
+  // the error weights (IDA's 0.33). The algebraic equations (constraints) hold to about this times
+  // the tolerance of the components they involve; smaller costs Newton iterations, not steps.
+  double newtonConvergenceCoefficient = 0.33;
 };
 
 // IDA's counters, summed over re-initialisations (IDAReInit resets IDA's own).
@@ -85,6 +89,7 @@ struct DaeStatistics {
   long errorTestFailures = 0;               // steps rejected by the local error test
   long nonlinearConvergenceFailures = 0;    // steps rejected because Newton did not converge
   long reinitializations = 0;               // restarts from new initial values (reinitialize)
+  long jumpsContinued = 0;                  // derivative jumps IDA integrated across (continueAcrossJump)
   int lastOrder = 0;
   double lastStepSize = 0.0;
 
@@ -105,6 +110,22 @@ class DaeIntegrator {
   // Corrects the algebraic components and the derivatives of the differential ones (IDACalcIC with
   // IDA_YA_YDP_INIT), keeping the differential y fixed. firstOutputTime sets IDA's scale for it.
   void correctInitialValues(double firstOutputTime);
+  // The residual has just changed at the current time (a held input stepped): the algebraic
+  // components jump by `valueJump` (zero on the differential ones, which stay continuous), y'
+  // by `rateJump` and y'' by `curvatureJump` (for a mechanism under a torque step: λ, v̇ and
+  // q̈ = G v̇). Restarting IDA would discard its history and climb back from order 1 with small
+  // steps; continuing as is makes the BDF formulas straddle a kink, whose error estimate forces
+  // many small steps, or, with loose tolerances, acts as a delay of the input. Instead IDA goes on
+  // integrating the smooth continuation ỹ = y − o(t), with, over the jumps t_k ≤ t,
+  //   o(t) = Σ_k valueJump_k + rateJump_k (t − t_k) + curvatureJump_k (t − t_k)² / 2,
+  // a known function of time: ỹ, ỹ' and ỹ'' are continuous at t_k, so IDA keeps its order, step
+  // size and history. The residual, the Jacobian, the error weights and y(), yp() all see the
+  // physical y = ỹ + o(t), y' = ỹ' + o'(t). reinitialize() folds o into y and clears it, and so
+  // does this call once the rounding of ỹ + o, |o_i| ε, would exceed 1e-3 of a component's error
+  // tolerance rtol |y_i| + atol_i (o grows like the summed jumps times t²). Not after
+  // advanceTo(tout, horizon), where IDA may already be past tout.
+  void continueAcrossJump(const Eigen::VectorXd& valueJump, const Eigen::VectorXd& rateJump,
+                          const Eigen::VectorXd& curvatureJump);
   // Integrates to tout exactly (tout is also IDA's stop time, so it never steps past it).
   void advanceTo(double tout);
   // Integrates to tout but lets IDA step past it, as far as `horizon` (≥ tout), and interpolate y, y'
@@ -121,6 +142,8 @@ class DaeIntegrator {
   const DaeOptions& options() const noexcept { return options_; }
 
  private:
+  void storeSolution(double t);  // y_, yp_ = IDA's ỹ, ỹ' at t plus the jump offset
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int n_;

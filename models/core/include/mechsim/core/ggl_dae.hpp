@@ -76,6 +76,13 @@ class GglDae {
   void accelerations(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u, Eigen::VectorXd& vdot,
                      Eigen::VectorXd& lambda) const;
 
+  // What a step of the held input from uBefore to uAfter at (t, q, v) does to the solution, for
+  // DaeIntegrator::continueAcrossJump: q and v stay continuous, v̇ and λ jump by (Δv̇, Δλ) (the
+  // saddle-point system under the input difference) and q̈ = d/dt (G v) by G Δv̇ (μ stays 0).
+  // valueJump = (0, 0, Δλ, 0), rateJump = (0, Δv̇, 0, 0), curvatureJump = (G Δv̇, 0, 0, 0).
+  void inputJump(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef uBefore, ConstVectorRef uAfter,
+                 Eigen::VectorXd& valueJump, Eigen::VectorXd& rateJump, Eigen::VectorXd& curvatureJump) const;
+
   // The drift multiplier that solves F_q = 0 in least squares for given (q, q̇, v):
   // μ* = −(Φ_q Φ_qᵀ)⁻¹ Φ_q (q̇ − G v). It measures how far the discrete q̇ leaves the constraint
   // manifold (BDF: ~ local error / h). IDA's own μ iterate equals it only up to the Newton
@@ -93,6 +100,9 @@ class GglDae {
   }
 
  private:
+  // Solves [M −Jᵀ; J 0] x = rhs at q.
+  Eigen::VectorXd solveSaddlePoint(ConstVectorRef q, const Eigen::VectorXd& rhs) const;
+
   const ConstrainedSystem& system_;
   int nq_, nv_, nc_;
   mutable Eigen::MatrixXd phiQ_, J_;  // residual scratch, sized on first use

@@ -100,7 +100,6 @@ struct TreeData {
   std::vector<Eigen::Vector3d> p;      // body origin
   std::vector<Eigen::Vector3d> com;    // body CoM
   std::vector<Matrix6d> S;             // motion subspace (first jointDofs columns used)
-  std::vector<Matrix6d> I0;            // spatial inertia about O
   std::vector<Vector6d> V, A;          // spatial velocity and acceleration (true, gravity excluded)
 
   // Body frames (Featherstone's notation; each body's quantities in its own coordinates, about its

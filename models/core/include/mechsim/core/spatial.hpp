@@ -37,18 +37,6 @@ EIGEN_ALWAYS_INLINE Vector6d forceCross(const Vector6d& V, const Vector6d& F) {
   return r;
 }
 
-// Spatial inertia about O of a body with mass m, CoM c (world) and inertia I_G about the CoM (world
-// axes): [[I_G − m [c]², m [c]], [−m [c], m 1]].
-inline Matrix6d spatialInertiaAtOrigin(double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& inertiaG) {
-  const Eigen::Matrix3d C = skew(com);
-  Matrix6d I;
-  I.topLeftCorner<3, 3>() = inertiaG - mass * C * C;
-  I.topRightCorner<3, 3>() = mass * C;
-  I.bottomLeftCorner<3, 3>() = -mass * C;
-  I.bottomRightCorner<3, 3>() = mass * Eigen::Matrix3d::Identity();
-  return I;
-}
-
 // A force f with moment n about point P (world) as a spatial force about O.
 inline Vector6d spatialForceAt(const Eigen::Vector3d& point, const Eigen::Vector3d& moment,
                                const Eigen::Vector3d& force) {

@@ -60,6 +60,9 @@ class HumanoidSystem final : public core::ConstrainedSystem {
   mutable core::TreeData data_;
   mutable Eigen::MatrixXd JS_, JPhi_;
   mutable Eigen::VectorXd qv_, vv_, av_;  // Ref → VectorXd copies for the core algorithms
+  // The q whose world-frame kinematics data_ holds (the residual asks for Φ and its Jacobians at
+  // the same q); cleared by anything else that writes data_'s world frames.
+  mutable Eigen::VectorXd kinematicsQ_;
 };
 
 }  // namespace mechsim::humanoid

@@ -52,11 +52,10 @@ JointVector forwardAccelerations(const Model& model, const ClosedLoopSystem& sys
 struct PlantOptions {
   double relativeTolerance = 1e-8;   // §8.4
   double positionTolerance = 1e-10;  // rad
-  // rad/s. 1e-8 (the spec's) made the light distal joints' rates fail IDA's error test about 3
-  // times per 1 ms held-torque step (chain 3 joint 6, 1/(rtol |v| + atol) ≈ 1e8): each torque jump
-  // is a kink of O(h Δv̇) in v. With 1e-6 the trocar platform stays within 6e-7 m of an rtol
-  // 1e-10, atol 1e-8 reference run, the tracking error within 1.2e-6 m (README, "Forward-dynamics
-  // speed"), at 10 instead of 17 IDA steps per communication step.
+  // rad/s. The light distal joints' rates are what limits the step (chain 3 joint 6,
+  // 1/(rtol |v| + atol) ≈ 1e8 with the spec's 1e-8). Continuing across the torque jumps, the
+  // trocar platform stays within 2.7e-8 m of a run restarted at every jump with either value; 1e-6
+  // takes 1.02 IDA steps per communication step, 1e-8 2.2.
   double velocityTolerance = 1e-6;
   // The multipliers are outside the error test, in the Newton test only. λ (N, N·m): loose, so the
   // Newton test ignores its eps/h² noise. μ (the GGL drift correction, exactly 0): tighter, because
@@ -71,15 +70,21 @@ struct PlantOptions {
   double initialStepSize = 1e-5;
   double maxStepSize = 0.0;  // 0: the communication step
   // §8.4 as written re-initialises IDA consistently whenever τ changes (ZOH inputs jump at every
-  // step). A held input only changes the residual, so by default IDA continues through the jump
-  // (its error test handles it): on the trocar 1.6x faster, the platform within 4e-7 m.
+  // step). A held input only changes the residual, so by default IDA continues across the jump of
+  // q̈ and λ (core::DaeIntegrator::continueAcrossJump): on the trocar 1.02 instead of 10 IDA steps
+  // per communication step, the platform within 2.7e-8 m of the restarted run.
   bool restartOnInputChange = false;
   double jacobianReuseCjChange = 0.25;  // core::DaeOptions::jacobianReuseCjChange (the plant uses 0.9)
+  // core::DaeOptions::newtonConvergenceCoefficient. With IDA's 0.33 and a Newton matrix kept over
+  // many steps, J v = 0 held only to 4.6e-8 on the trocar (spec V24: 1e-8); 0.01 gives 2e-9 for
+  // 2.3 instead of 2.1 Newton iterations per communication step.
+  double newtonConvergenceCoefficient = 0.01;
 };
 
-// Integrates the DAE. step() restarts IDA from the current (q, v) with consistent values when τ
-// changed (§8.4) or after restore(); a restored state therefore continues bit-identically as long
-// as the run it is compared with also restarted there (requestRestart()).
+// Integrates the DAE. step() continues IDA across a change of τ (or restarts it from the current
+// (q, v) with consistent values, restartOnInputChange, §8.4) and restarts it after restore(); a
+// restored state therefore continues bit-identically as long as the run it is compared with also
+// restarted there (requestRestart()).
 class Plant {
  public:
   Plant(const Model& model, PlantOptions options = {}, const PlatformShares& shares = kEqualShares);
