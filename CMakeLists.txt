@@ -21,6 +21,11 @@ find_package(SUNDIALS 6 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
+# FMU archives. Through pkg-config: Debian 12's libzip CMake package names tools (zipcmp, ...) that
+# libzip-dev does not install, so find_package(libzip) fails.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+find_package(tinyxml2 REQUIRED)  # modelDescription.xml
 
 # Warnings for project targets only (dependencies are found as SYSTEM includes).
 add_library(mechsim_warnings INTERFACE)
@@ -33,6 +38,8 @@ endif()
 # Plugins land in one folder so the host finds them without configuration.
 set(MECHSIM_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The generic FMU binaries that `mechsim export-fmu` copies into every FMU.
+set(MECHSIM_FMU_BINARY_DIR ${CMAKE_BINARY_DIR}/fmi)
 
 include(cmake/MechsimPlugin.cmake)
 
@@ -40,6 +47,7 @@ add_subdirectory(interfaces)
 add_subdirectory(models)
 add_subdirectory(plugins)
 add_subdirectory(host)
+add_subdirectory(fmi)
 if(MECHSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

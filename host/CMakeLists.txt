@@ -21,8 +21,11 @@ target_link_libraries(mechsim_host PUBLIC mechsim::host_plugins Threads::Threads
 # The `mechsim` program.
 add_executable(mechsim
   cli/main.cpp cli/arguments.cpp cli/plugin_options.cpp cli/progress_bar.cpp
-  cli/run_command.cpp cli/list_command.cpp cli/describe_command.cpp cli/plot_command.cpp)
-target_link_libraries(mechsim PRIVATE mechsim::host mechsim_warnings)
+  cli/run_command.cpp cli/list_command.cpp cli/describe_command.cpp cli/plot_command.cpp cli/export_fmu_command.cpp)
+target_link_libraries(mechsim PRIVATE mechsim::host mechsim_fmi_export mechsim_warnings)
+# export-fmu copies the generic FMU binaries (fmi/) from the build.
+add_dependencies(mechsim mechsim_fmu3 mechsim_fmu2)
+target_compile_definitions(mechsim PRIVATE MECHSIM_FMU_BINARY_DIR="${MECHSIM_FMU_BINARY_DIR}")
 
 # The conformance kit (mechsim::conformance) is defined under tests/, which is configured after
 # host/, so the choice between the real command and the "not built" one is deferred to the end of

@@ -7,6 +7,7 @@ packages=(
   libsundials-dev          # SUNDIALS 6.4 (IDA + dense linear solver)
   libboost-dev libboost-filesystem-dev   # Boost.DLL (header-only) + Filesystem 1.74
   libyaml-cpp-dev          # scenario files
+  libzip-dev libtinyxml2-dev   # FMU archives and modelDescription.xml
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox              # `mechsim plot`
 )

@@ -11,5 +11,6 @@ int listCommand(const std::vector<std::string>& args);
 int describeCommand(const std::vector<std::string>& args);
 int plotCommand(const std::vector<std::string>& args);
 int conformanceCommand(const std::vector<std::string>& args);
+int exportFmuCommand(const std::vector<std::string>& args);
 
 }  // namespace mechsim::cli

@@ -24,6 +24,8 @@ const char* kUsage =
     "                       PNG figures of a results file (needs gnuplot)\n"
     "  conformance PLUGIN [--kind KIND] [--junit FILE]\n"
     "                       check a plugin against the mechsim contracts\n"
+    "  export-fmu KIND -o FILE.fmu [--fmi-version 3|2] [--parameter-set NAME] [--set p=value]...\n"
+    "                       write a component kind as an FMI Co-Simulation FMU\n"
     "\n"
     "plugin search path: --plugin-path folders, then MECHSIM_PLUGIN_PATH (colon separated), then the\n"
     "build's plugin folder.\n";
@@ -43,7 +45,7 @@ int main(int argc, char** argv) {
   }
   const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
       {"run", &runCommand}, {"list", &listCommand}, {"describe", &describeCommand},
-      {"plot", &plotCommand}, {"conformance", &conformanceCommand}};
+      {"plot", &plotCommand}, {"conformance", &conformanceCommand}, {"export-fmu", &exportFmuCommand}};
   const auto command = commands.find(all[0]);
   if (command == commands.end()) {
     std::cerr << "mechsim: unknown command '" << all[0] << "'\n\n" << kUsage;

@@ -1,0 +1,161 @@
+#include "mechsim/fmi/fmu_export.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cfloat>
+#include <cmath>
+#include <ctime>
+#include <sstream>
+
+#include "mechsim/fmi/defaults.hpp"
+#include "mechsim/fmi/fmu_archive.hpp"
+#include "mechsim/fmi/instantiation_token.hpp"
+#include "mechsim/fmi/model_description.hpp"
+#include "mechsim/fmi/plugin_bundle.hpp"
+#include "mechsim/host/variable_lookup.hpp"
+
+namespace mechsim::fmi {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string utcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+std::string platformFolder(int fmiVersion) { return fmiVersion == 3 ? "x86_64-linux" : "linux64"; }
+
+ParameterValue parameterSet(const host::Plugin& plugin, const ComponentInfo& info, const std::string& name) {
+  const std::string self = "--parameter-set " + name + ": kind '" + info.kind + "'";
+  const VariableInfo* v = host::findVariable(info, "parameter_set");
+  if (v == nullptr || v->causality != Causality::parameter)
+    throw ExportError(self + " has no 'parameter_set' parameter, so it takes no named parameter set");
+  if (!plugin.hasMechanism())
+    throw ExportError(self + ": plugin '" + plugin.name() + "' has no mechanism, so it names no parameter sets");
+  const std::vector<std::string> sets = plugin.createMechanism()->description().parameterSets;
+  const auto it = std::find(sets.begin(), sets.end(), name);
+  if (it == sets.end()) {
+    std::string known;
+    for (const auto& s : sets) known += (known.empty() ? "" : ", ") + s;
+    throw ExportError(self + ": unknown parameter set (sets of plugin '" + plugin.name() + "': " + known + ")");
+  }
+  return {v->valueRef, static_cast<double>(it - sets.begin())};
+}
+
+ParameterValue assignment(const ComponentInfo& info, const std::string& text) {
+  const std::string self = "--set " + text;
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) throw ExportError(self + ": expected parameter=value");
+  const std::string name = text.substr(0, eq);
+  const std::string valueText = text.substr(eq + 1);
+  const VariableInfo* v = host::findVariable(info, name);
+  if (v == nullptr) throw ExportError(self + ": kind '" + info.kind + "' has no variable '" + name + "'");
+  if (v->causality != Causality::parameter && v->causality != Causality::input)
+    throw ExportError(self + ": '" + name + "' is an " + toString(v->causality) +
+                      "; only parameters and input start values can be set");
+  char* end = nullptr;
+  const double value = std::strtod(valueText.c_str(), &end);
+  if (valueText.empty() || *end != '\0' || !std::isfinite(value))
+    throw ExportError(self + ": '" + valueText + "' is not a finite number");
+  return {v->valueRef, value};
+}
+
+// Sets the values on a fresh instance and initialises it, so a value the component refuses is an
+// export error and not a failure in someone else's importer.
+void probe(Component& c, const std::vector<ParameterValue>& parameters) {
+  for (const auto& p : parameters)
+    if (!succeeded(c.setReal(&p.valueRef, 1, &p.value))) {
+      std::ostringstream os;
+      os.precision(17);
+      os << "'" << host::findVariable(c.info(), p.valueRef)->name << "' = " << p.value << " refused: " << c.lastMessage();
+      throw ExportError(os.str());
+    }
+  if (!succeeded(c.enterInitialization(kDefaultTolerance, kDefaultStartTime, DBL_MAX)))
+    throw ExportError("the parameter values are refused at initialisation: " + c.lastMessage());
+}
+
+}  // namespace
+
+std::string modelIdentifier(const std::string& kind) {
+  std::string id;
+  for (char c : kind) id += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  if (id.empty() || std::isdigit(static_cast<unsigned char>(id[0]))) id = "_" + id;
+  return id;
+}
+
+ExportResult exportFmu(const host::PluginRegistry& plugins, const ExportOptions& o) {
+  if (o.fmiVersion != 2 && o.fmiVersion != 3)
+    throw ExportError("--fmi-version " + std::to_string(o.fmiVersion) + ": must be 3 or 2");
+  std::shared_ptr<Component> component;
+  try {
+    component = plugins.createComponent(o.kind);
+  } catch (const host::PluginLoadError& e) {
+    throw ExportError(e.what());
+  }
+  const host::Plugin& plugin = *plugins.pluginForKind(o.kind);
+  const ComponentInfo& info = component->info();
+
+  std::vector<ParameterValue> parameters;
+  if (o.parameterSet) parameters.push_back(parameterSet(plugin, info, *o.parameterSet));
+  for (const auto& a : o.assignments) parameters.push_back(assignment(info, a));
+  probe(*component, parameters);
+
+  ExportResult result;
+  result.modelIdentifier = modelIdentifier(o.kind);
+  result.instantiationToken = instantiationToken(o.fmiVersion, info, plugin.name(), plugin.version(), parameters);
+
+  const fs::path binary = o.binaryFolder / ("libmechsim_fmu" + std::to_string(o.fmiVersion) + ".so");
+  std::error_code ec;
+  if (!fs::is_regular_file(binary, ec)) throw ExportError("FMU binary '" + binary.string() + "' not found");
+  PluginBundle bundle;
+  try {
+    bundle = collectBundle(plugin.file());
+  } catch (const std::runtime_error& e) {
+    throw ExportError(e.what());
+  }
+
+  ModelDescriptionInput md;
+  md.fmiVersion = o.fmiVersion;
+  md.info = &info;
+  md.modelIdentifier = result.modelIdentifier;
+  md.pluginName = plugin.name();
+  md.pluginVersion = plugin.version();
+  md.parameters = parameters;
+  md.instantiationToken = result.instantiationToken;
+  md.generationDateAndTime = utcNow();
+
+  FmuManifest manifest;
+  manifest.kind = o.kind;
+  manifest.plugin = bundle.plugin.filename().string();
+  manifest.parameters = parameters;
+  const std::string resources = std::string("resources/") + kManifestFolder + "/";
+  std::vector<ArchiveEntry> entries;
+  try {
+    entries.push_back({"modelDescription.xml", modelDescription(md), {}});
+  } catch (const std::invalid_argument& e) {
+    throw ExportError(e.what());
+  }
+  entries.push_back({"binaries/" + platformFolder(o.fmiVersion) + "/" + result.modelIdentifier + ".so", "", binary});
+  for (const auto& library : bundle.libraries) {
+    const std::string name = library.filename().string();
+    manifest.libraries.push_back(name);
+    result.bundledLibraries.push_back(name);
+    entries.push_back({resources + name, "", library});
+  }
+  entries.push_back({resources + manifest.plugin, "", bundle.plugin});
+  entries.push_back({resources + kManifestFile, formatManifest(manifest), {}});
+  try {
+    writeArchive(o.output, entries);
+  } catch (const std::runtime_error& e) {
+    throw ExportError(e.what());
+  }
+  return result;
+}
+
+}  // namespace mechsim::fmi

@@ -1,0 +1,193 @@
+#include "mechsim/fmi/model_description.hpp"
+
+#include <tinyxml2.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <stdexcept>
+
+#include "mechsim/fmi/defaults.hpp"
+#include "mechsim/fmi/instantiation_token.hpp"
+#include "mechsim/fmi/si_units.hpp"
+
+namespace mechsim::fmi {
+
+namespace {
+
+using tinyxml2::XMLElement;
+
+// Shortest decimal that reads back as the same double.
+std::string number(double x) {
+  char text[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, x);
+    if (std::strtod(text, nullptr) == x) break;
+  }
+  return text;
+}
+
+bool isInitialUnknown(const VariableInfo& v) { return v.causality == Causality::output && v.initial == Initial::calculated; }
+
+// Writes one variable's common attributes; `start` is omitted where FMI forbids it (initial calculated).
+void describe(XMLElement* e, const VariableInfo& v) {
+  e->SetAttribute("name", v.name.c_str());
+  e->SetAttribute("valueReference", v.valueRef);
+  if (!v.description.empty()) e->SetAttribute("description", v.description.c_str());
+  e->SetAttribute("causality", toString(v.causality));
+  e->SetAttribute("variability", toString(v.variability));
+  // Inputs take no `initial` (their start is always used); the others say how start is read.
+  if (v.causality != Causality::input) e->SetAttribute("initial", toString(v.initial));
+}
+
+class Writer {
+ public:
+  explicit Writer(const ModelDescriptionInput& in) : in_(in), info_(*in.info), fmi3_(in.fmiVersion == 3) {}
+
+  std::string write() {
+    doc_.InsertEndChild(doc_.NewDeclaration("xml version=\"1.0\" encoding=\"UTF-8\""));
+    XMLElement* root = doc_.NewElement("fmiModelDescription");
+    doc_.InsertEndChild(root);
+    root->SetAttribute("fmiVersion", fmi3_ ? "3.0" : "2.0");
+    root->SetAttribute("modelName", info_.kind.c_str());
+    root->SetAttribute(fmi3_ ? "instantiationToken" : "guid", in_.instantiationToken.c_str());
+    root->SetAttribute("description", info_.description.c_str());
+    root->SetAttribute("version", in_.pluginVersion.c_str());
+    root->SetAttribute("generationTool", ("mechsim " MECHSIM_VERSION " (plugin " + in_.pluginName + " " +
+                                          in_.pluginVersion + ")").c_str());
+    root->SetAttribute("generationDateAndTime", in_.generationDateAndTime.c_str());
+    root->SetAttribute("variableNamingConvention", "flat");
+
+    XMLElement* cs = child(root, "CoSimulation");
+    cs->SetAttribute("modelIdentifier", in_.modelIdentifier.c_str());
+    cs->SetAttribute("canHandleVariableCommunicationStepSize", info_.canHandleVariableStepSize);
+    cs->SetAttribute(fmi3_ ? "canGetAndSetFMUState" : "canGetAndSetFMUstate", info_.canGetAndSetState);
+    cs->SetAttribute(fmi3_ ? "canSerializeFMUState" : "canSerializeFMUstate", info_.canGetAndSetState);
+    cs->SetAttribute("canBeInstantiatedOnlyOncePerProcess", false);
+    if (fmi3_) {
+      cs->SetAttribute("hasEventMode", false);
+      cs->SetAttribute("providesIntermediateUpdate", false);
+      cs->SetAttribute("mightReturnEarlyFromDoStep", false);
+      cs->SetAttribute("canReturnEarlyAfterIntermediateUpdate", false);
+      cs->SetAttribute("providesDirectionalDerivatives", false);
+      cs->SetAttribute("providesAdjointDerivatives", false);
+      cs->SetAttribute("providesPerElementDependencies", false);
+    } else {
+      cs->SetAttribute("canInterpolateInputs", false);
+      cs->SetAttribute("maxOutputDerivativeOrder", 0);
+      cs->SetAttribute("canRunAsynchronuously", false);  // the standard's spelling
+      cs->SetAttribute("providesDirectionalDerivative", false);
+      cs->SetAttribute("canNotUseMemoryManagementFunctions", true);
+    }
+
+    unitDefinitions(root);
+    XMLElement* categories = child(root, "LogCategories");
+    for (const char* c : kLogCategories) child(categories, "Category")->SetAttribute("name", c);
+    XMLElement* experiment = child(root, "DefaultExperiment");
+    experiment->SetAttribute("startTime", number(kDefaultStartTime).c_str());
+    experiment->SetAttribute("tolerance", number(kDefaultTolerance).c_str());
+    experiment->SetAttribute("stepSize", number(kDefaultStepSize).c_str());
+    modelVariables(root);
+    modelStructure(root);
+
+    tinyxml2::XMLPrinter printer;
+    doc_.Print(&printer);
+    return printer.CStr();
+  }
+
+ private:
+  XMLElement* child(XMLElement* parent, const char* name) {
+    XMLElement* e = doc_.NewElement(name);
+    parent->InsertEndChild(e);
+    return e;
+  }
+
+  void unitDefinitions(XMLElement* root) {
+    std::map<std::string, BaseUnit> units;
+    for (const auto& v : info_.variables) {
+      try {
+        units.emplace(v.unit, baseUnitOf(v.unit));
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("variable '" + v.name + "': " + e.what());
+      }
+    }
+    units.emplace("s", baseUnitOf("s"));  // time
+    XMLElement* definitions = child(root, "UnitDefinitions");
+    for (const auto& [name, base] : units) {
+      XMLElement* unit = child(definitions, "Unit");
+      unit->SetAttribute("name", name.c_str());
+      XMLElement* b = child(unit, "BaseUnit");
+      for (std::size_t i = 0; i < base.exponents.size(); ++i)
+        if (base.exponents[i] != 0) b->SetAttribute(kBaseUnitNames[i], base.exponents[i]);
+    }
+  }
+
+  void modelVariables(XMLElement* root) {
+    XMLElement* list = child(root, "ModelVariables");
+    for (const auto& v : info_.variables) {
+      const bool hasStart = v.causality == Causality::input || v.initial == Initial::exact;
+      const std::string start = number(startValue(v, in_.parameters));
+      if (fmi3_) {
+        XMLElement* e = child(list, "Float64");
+        describe(e, v);
+        e->SetAttribute("unit", v.unit.c_str());
+        if (hasStart) e->SetAttribute("start", start.c_str());
+      } else {
+        XMLElement* e = child(list, "ScalarVariable");
+        describe(e, v);
+        XMLElement* real = child(e, "Real");
+        real->SetAttribute("unit", v.unit.c_str());
+        if (hasStart) real->SetAttribute("start", start.c_str());
+      }
+      index_[v.valueRef] = ++count_;
+    }
+    const ValueRef time = timeValueReference(info_);
+    XMLElement* t = child(list, fmi3_ ? "Float64" : "ScalarVariable");
+    t->SetAttribute("name", "time");
+    t->SetAttribute("valueReference", time);
+    t->SetAttribute("description", "simulation time");
+    t->SetAttribute("causality", "independent");
+    t->SetAttribute("variability", "continuous");
+    (fmi3_ ? t : child(t, "Real"))->SetAttribute("unit", "s");
+    index_[time] = ++count_;
+  }
+
+  // FMI 3.0 refers to variables by value reference, FMI 2.0 by their 1-based index in ModelVariables.
+  std::string reference(ValueRef r) const { return std::to_string(fmi3_ ? r : index_.at(r)); }
+
+  void modelStructure(XMLElement* root) {
+    XMLElement* structure = child(root, "ModelStructure");
+    XMLElement* outputs = fmi3_ ? structure : child(structure, "Outputs");
+    for (const auto& v : info_.variables) {
+      if (v.causality != Causality::output) continue;
+      XMLElement* e = child(outputs, fmi3_ ? "Output" : "Unknown");
+      e->SetAttribute(fmi3_ ? "valueReference" : "index", reference(v.valueRef).c_str());
+      std::string dependencies;
+      for (ValueRef d : v.dependsOn) dependencies += (dependencies.empty() ? "" : " ") + reference(d);
+      e->SetAttribute("dependencies", dependencies.c_str());  // empty: no direct feedthrough
+    }
+    // Initial unknowns without `dependencies`: they may depend on every parameter and input.
+    XMLElement* initial = nullptr;
+    for (const auto& v : info_.variables) {
+      if (!isInitialUnknown(v)) continue;
+      if (!fmi3_ && initial == nullptr) initial = child(structure, "InitialUnknowns");
+      XMLElement* e = child(fmi3_ ? structure : initial, fmi3_ ? "InitialUnknown" : "Unknown");
+      e->SetAttribute(fmi3_ ? "valueReference" : "index", reference(v.valueRef).c_str());
+    }
+  }
+
+  const ModelDescriptionInput& in_;
+  const ComponentInfo& info_;
+  const bool fmi3_;
+  tinyxml2::XMLDocument doc_;
+  std::map<ValueRef, std::size_t> index_;
+  std::size_t count_ = 0;
+};
+
+}  // namespace
+
+ValueRef timeValueReference(const ComponentInfo& info) { return static_cast<ValueRef>(info.variables.size()); }
+
+std::string modelDescription(const ModelDescriptionInput& input) { return Writer(input).write(); }
+
+}  // namespace mechsim::fmi
