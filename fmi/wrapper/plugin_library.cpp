@@ -21,7 +21,9 @@ PluginLibrary::PluginLibrary(const std::string& folder, const FmuManifest& manif
     for (const auto& library : manifest.libraries) handles_.push_back(open(folder + library));
     const std::string plugin = folder + manifest.plugin;
     handles_.push_back(open(plugin));
-    auto* entry = reinterpret_cast<PluginEntry*>(dlsym(handles_.back(), "mechsim_plugin"));
+    // MECHSIM_EXPORT_PLUGIN (a Boost.DLL alias) exports a variable that holds the entry function.
+    auto* alias = reinterpret_cast<PluginEntry* const*>(dlsym(handles_.back(), "mechsim_plugin"));
+    PluginEntry* entry = alias ? *alias : nullptr;
     if (entry == nullptr) throw std::runtime_error("'" + plugin + "' has no 'mechsim_plugin' entry point");
     descriptor_ = entry();
     if (descriptor_ == nullptr) throw std::runtime_error("'" + plugin + "': entry point returned no descriptor");
