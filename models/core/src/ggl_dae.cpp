@@ -1,7 +1,5 @@
 #include "mechsim/core/ggl_dae.hpp"
 
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 
@@ -100,31 +98,11 @@ void GglDae::jacobian(double t, double cj, ConstVectorRef y, ConstVectorRef yp, 
   J.block(0, differential + nc_, nq_, nc_) = phiQ_.transpose();
 }
 
-Eigen::VectorXd GglDae::solveSaddlePoint(ConstVectorRef q, const Eigen::VectorXd& rhs) const {
+void GglDae::factorSaddlePoint(ConstVectorRef q, SaddlePointFactorization& f) const {
   Eigen::MatrixXd M, phiQ, J;
   system_.massMatrix(q, M);
   system_.constraintJacobians(q, phiQ, J);
-  // Schur complement: M x = a + Jᵀ λ with S λ = b − J M⁻¹ a, S = J M⁻¹ Jᵀ. Two Cholesky
-  // factorisations (nv and nc) instead of a pivoting LU of the whole (nv + nc) matrix.
-  const Eigen::LLT<Eigen::MatrixXd> mass(M);
-  if (mass.info() == Eigen::Success) {
-    const Eigen::MatrixXd MinvJt = mass.solve(J.transpose());
-    const Eigen::LLT<Eigen::MatrixXd> schur(J * MinvJt);
-    constexpr double kIllConditioned = 1e-12;  // dependent constraints: S (nearly) singular
-    if (schur.info() == Eigen::Success && (nc_ == 0 || schur.rcond() > kIllConditioned)) {
-      const Eigen::VectorXd Minva = mass.solve(rhs.head(nv_));
-      Eigen::VectorXd x(nv_ + nc_);
-      x.tail(nc_) = schur.solve(rhs.tail(nc_) - J * Minva);
-      x.head(nv_) = Minva + MinvJt * x.tail(nc_);
-      return x;
-    }
-  }
-  // A massless body or dependent constraints: the saddle-point matrix itself, full pivoting.
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(nv_ + nc_, nv_ + nc_);
-  K.topLeftCorner(nv_, nv_) = M;
-  K.topRightCorner(nv_, nc_) = -J.transpose();
-  K.bottomLeftCorner(nc_, nv_) = J;
-  return K.fullPivLu().solve(rhs);
+  f.factor(M, J);
 }
 
 void GglDae::accelerations(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u,
@@ -135,7 +113,9 @@ void GglDae::accelerations(double t, ConstVectorRef q, ConstVectorRef v, ConstVe
   system_.jacobianRateTimesVelocity(q, v, jdotV);
   rhs.head(nv_) = -bias;
   rhs.tail(nc_) = -jdotV;
-  const Eigen::VectorXd x = solveSaddlePoint(q, rhs);
+  SaddlePointFactorization f;
+  factorSaddlePoint(q, f);
+  const Eigen::VectorXd x = f.solve(rhs);
   vdot = x.head(nv_);
   lambda = x.tail(nc_);
 }
@@ -148,7 +128,14 @@ void GglDae::inputJump(double t, ConstVectorRef q, ConstVectorRef v, ConstVector
   system_.motionResidual(t, q, v, zero, uBefore, before);
   system_.motionResidual(t, q, v, zero, uAfter, after);
   rhs.head(nv_) = before - after;
-  const Eigen::VectorXd jump = solveSaddlePoint(q, rhs), dvdot = jump.head(nv_);
+  // The offset only needs to smooth the kink, not to be exact (IDA still solves the DAE itself):
+  // a factorisation of a q a little away is good enough and spares a mass matrix per step.
+  constexpr double kJumpFactorizationReach = 1e-3;  // max |Δq|
+  if (jumpQ_.size() != nq_ || (q - jumpQ_).cwiseAbs().maxCoeff() > kJumpFactorizationReach) {
+    factorSaddlePoint(q, jumpFactorization_);
+    jumpQ_ = q;
+  }
+  const Eigen::VectorXd jump = jumpFactorization_.solve(rhs), dvdot = jump.head(nv_);
   valueJump = Eigen::VectorXd::Zero(size());
   valueJump.segment(nq_ + nv_, nc_) = jump.tail(nc_);
   rateJump = Eigen::VectorXd::Zero(size());
@@ -161,6 +148,7 @@ void GglDae::inputJump(double t, ConstVectorRef q, ConstVectorRef v, ConstVector
 
 void GglDae::consistentValues(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u,
                               Eigen::VectorXd& y, Eigen::VectorXd& yp) const {
+  jumpQ_.resize(0);  // a (re)start: the system may have changed (a support exchange, a new load)
   Eigen::VectorXd vdot, lambda;
   accelerations(t, q, v, u, vdot, lambda);
   y = Eigen::VectorXd::Zero(size());

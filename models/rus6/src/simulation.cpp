@@ -127,6 +127,23 @@ void ForwardSimulation::restart(double t, const Eigen::VectorXd& y) {
   consistentStart(t, q, y.segment(nq, nv), y[kWork]);
 }
 
+void ForwardSimulation::continueAcrossTorqueJump(const Vector6d& before, const Vector6d& after) {
+  const Eigen::VectorXd& x = y();
+  const auto q = x.head(nq), v = x.segment(nq, nv);
+  Eigen::VectorXd daeValue, daeRate, daeCurvature;
+  dae_.inputJump(time(), q, v, before, after, daeValue, daeRate, daeCurvature);
+  Eigen::VectorXd value = Eigen::VectorXd::Zero(kSize), rate = value, curvature = value;
+  value.head(kDaeSize) = daeValue;
+  rate.head(kDaeSize) = daeRate;
+  curvature.head(kDaeSize) = daeCurvature;
+  // Ẇ = P(q, v, u) jumps with u; Ẅ = P_q q̇ + P_v v̇ jumps by P(q, v̇⁺, u⁺) − P(q, v̇⁻, u⁻), since P is
+  // linear in v and its q-derivative does not involve u.
+  const Eigen::VectorXd vdotBefore = yp().segment(nq, nv), vdotAfter = vdotBefore + daeRate.segment(nq, nv);
+  rate[kWork] = system_.inputPower(q, v, after) - system_.inputPower(q, v, before);
+  curvature[kWork] = system_.inputPower(q, vdotAfter, after) - system_.inputPower(q, vdotBefore, before);
+  integrator_->continueAcrossJump(value, rate, curvature);
+}
+
 void ForwardSimulation::advanceTo(double t) { integrator_->advanceTo(t); }
 void ForwardSimulation::advanceTo(double t, double horizon) { integrator_->advanceTo(t, horizon); }
 double ForwardSimulation::time() const noexcept { return integrator_->time(); }

@@ -2,8 +2,8 @@
 // and energy out. The forward-dynamics DAE (rus6.md §7) is integrated by IDA inside doStep with the
 // torques held over the step. Outputs depend on the state only (no direct feedthrough).
 //
-// IDA continues across communication points (the held torques change the residual there); it is
-// restarted from the state (consistent v̇, λ for the current torques, quaternion projected to unit
+// IDA continues across communication points, across the jump of the held torques there
+// (ForwardSimulation::continueAcrossTorqueJump); it is restarted from the state (consistent v̇, λ for the current torques, quaternion projected to unit
 // norm) at the first step, after saveState and after restoreState, so that a run resumed from a
 // saved state repeats the original bit for bit.
 //
@@ -114,6 +114,8 @@ class PlantComponent final : public ModelComponent {
 
   void step(double t, double h) override {
     if (restartPending_) sim_->restart(t, pendingY_.size() ? pendingY_ : sim_->y());
+    else if (tau_ != heldTau_) sim_->continueAcrossTorqueJump(heldTau_, tau_);
+    heldTau_ = tau_;
     restartPending_ = false;
     pendingY_.resize(0);
     const rus6::Vector6d before = sigma_;
@@ -185,6 +187,7 @@ class PlantComponent final : public ModelComponent {
   sdk::SolverStatistics solver_;
   std::unique_ptr<rus6::ForwardSimulation> sim_;
   mutable bool restartPending_ = false;
+  rus6::Vector6d heldTau_ = rus6::Vector6d::Zero();  // the torques of the last step
   Eigen::VectorXd pendingY_;
 };
 

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "mechsim/core/dae_integrator.hpp"
+#include "mechsim/core/saddle_point.hpp"
 
 namespace mechsim::core {
 
@@ -79,6 +80,7 @@ class GglDae {
   // What a step of the held input from uBefore to uAfter at (t, q, v) does to the solution, for
   // DaeIntegrator::continueAcrossJump: q and v stay continuous, v̇ and λ jump by (Δv̇, Δλ) (the
   // saddle-point system under the input difference) and q̈ = d/dt (G v) by G Δv̇ (μ stays 0).
+  // The saddle-point matrix is refactored only when q has moved by more than 1e-3 since.
   // valueJump = (0, 0, Δλ, 0), rateJump = (0, Δv̇, 0, 0), curvatureJump = (G Δv̇, 0, 0, 0).
   void inputJump(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef uBefore, ConstVectorRef uAfter,
                  Eigen::VectorXd& valueJump, Eigen::VectorXd& rateJump, Eigen::VectorXd& curvatureJump) const;
@@ -100,13 +102,15 @@ class GglDae {
   }
 
  private:
-  // Solves [M −Jᵀ; J 0] x = rhs at q.
-  Eigen::VectorXd solveSaddlePoint(ConstVectorRef q, const Eigen::VectorXd& rhs) const;
+  void factorSaddlePoint(ConstVectorRef q, SaddlePointFactorization& f) const;  // [M −Jᵀ; J 0] at q
 
   const ConstrainedSystem& system_;
   int nq_, nv_, nc_;
   mutable Eigen::MatrixXd phiQ_, J_;  // residual scratch, sized on first use
   mutable Eigen::VectorXd r0_, r1_, yPerturbed_, ypPerturbed_;  // jacobian scratch
+  // inputJump's saddle-point factorisation and the q it belongs to (cleared by consistentValues).
+  mutable SaddlePointFactorization jumpFactorization_;
+  mutable Eigen::VectorXd jumpQ_;
 };
 
 }  // namespace mechsim::core

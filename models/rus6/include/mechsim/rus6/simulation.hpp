@@ -62,6 +62,9 @@ class ForwardSimulation {
   // Restarts from a state y (as y()): the quaternion is projected to unit norm, v̇ and λ recomputed
   // for the torques at t, μ = 0. The plant calls this at every communication point.
   void restart(double t, const Eigen::VectorXd& y);
+  // The held torques step from `before` to `after` at the current time: IDA continues across the
+  // jump of v̇, λ and Ẇ (core::DaeIntegrator::continueAcrossJump) instead of restarting.
+  void continueAcrossTorqueJump(const Vector6d& before, const Vector6d& after);
   void advanceTo(double t);
   // For torque functions of time (no sample-and-hold): IDA may step past t up to `horizon`.
   void advanceTo(double t, double horizon);
