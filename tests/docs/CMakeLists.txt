@@ -1,0 +1,14 @@
+# The references from code, tests and documents into docs/ (reference_check.hpp): a checker
+# program run on the whole repository, and its own tests on the fixture tree. This folder is
+# excluded from the repository run, because its sources and fixtures hold broken references on
+# purpose.
+add_library(mechsim_reference_check STATIC reference_check.cpp)
+target_link_libraries(mechsim_reference_check PRIVATE mechsim_warnings)
+
+add_executable(mechsim_check_references check_references_main.cpp)
+target_link_libraries(mechsim_check_references PRIVATE mechsim_reference_check mechsim_warnings)
+add_test(NAME DocReferences.Repository
+         COMMAND mechsim_check_references ${PROJECT_SOURCE_DIR} --exclude tests/docs)
+
+mechsim_add_gtest(NAME docs_tests SOURCES reference_check_test.cpp LINK mechsim_reference_check)
+target_compile_definitions(docs_tests PRIVATE MECHSIM_DOCS_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")

@@ -1,0 +1,26 @@
+// mechsim_check_references ROOT [--exclude FOLDER]...: prints every broken reference to the
+// repository's documents as file:line: message (reference_check.hpp) and exits 1 if there is one.
+#include <iostream>
+
+#include "reference_check.hpp"
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << "usage: " << argv[0] << " ROOT [--exclude FOLDER]...\n";
+    return 2;
+  }
+  std::vector<std::string> excluded;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg != "--exclude" || i + 1 == argc) {
+      std::cerr << "unexpected argument '" << arg << "' (expected --exclude FOLDER)\n";
+      return 2;
+    }
+    excluded.push_back(argv[++i]);
+  }
+  const auto problems = mechsim::docs::checkReferences(argv[1], excluded);
+  for (const auto& p : problems) std::cout << p.file << ':' << p.line << ": " << p.message << '\n';
+  const auto files = mechsim::docs::textFiles(argv[1], excluded).size();
+  std::cout << files << " files checked, " << problems.size() << " broken references\n";
+  return problems.empty() ? 0 : 1;
+}
