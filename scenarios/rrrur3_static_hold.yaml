@@ -1,7 +1,7 @@
 # rrrur3: the platform held at the thesis mid-path pose (t = 2.5 s: p = (0, 0, 195) mm,
 # (phi, theta, psi) = (0, 5, 20) deg) under the thesis's external load. The desired motion is at
 # rest, so rrrur3.inverse_dynamics' feedforward is the statics (78x78) torque; a weak task-space PD
-# is needed because a held configuration is open-loop unstable (spec §8.6). If statics and forward
+# is needed because a held configuration is open-loop unstable (rrrur3.md §8.6). If statics and forward
 # dynamics agree, the platform stays within 1e-8 m over 2 s and the PD correction stays below 1e-6
 # of the static torque (tests/validation/rrrur3/scenario_test.cpp).
 experiment:

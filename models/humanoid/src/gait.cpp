@@ -16,7 +16,7 @@ struct Scalar3 {
 };
 
 // IPM (3.3.15) with the printed ẋ_h(0) = w x0 (1 + e^{−wT*})/(1 − e^{−wT*}); returns the physical
-// position, velocity and acceleration (§9.2).
+// position, velocity and acceleration (humanoid.md §9.2).
 Scalar3 ipm(double x0, double w, double Tstar, double tau) {
   const double e = std::exp(-w * Tstar);
   const double xdotPrinted = w * x0 * (1 + e) / (1 - e);
@@ -92,7 +92,7 @@ GaitSample Gait::sample(double t) const {
   const bool r0 = p_.mode == GaitMode::R0;
   const double Ts = r0 ? p_.T : p_.stepTime;
   // Step k covers [kT_s, (k+1)T_s): the end point n·T_s is the first instant of step n (its stance,
-  // τ = 0), so the last support exchange is reported like every other one (spec §9.4).
+  // τ = 0), so the last support exchange is reported like every other one (humanoid.md §9.4).
   const int k = r0 ? 0 : std::min(static_cast<int>(std::floor(t / Ts)), p_.nSteps);
   const double tau = t - k * Ts;
   const Side firstStance = p_.firstSwing == Side::right ? Side::left : Side::right;

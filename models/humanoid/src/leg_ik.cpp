@@ -119,7 +119,7 @@ void LegIk::solve(const IkTarget& t, IkLevel level, Eigen::VectorXd& q, Eigen::V
   a.head<3>() = t.pelvis.alpha;
   a.segment<3>(3) = t.pelvis.acceleration;
   a.tail<8>() = t.upperA;
-  core::forwardKinematics(model_.tree(), data_, q, v, a);  // leg θ̈ = 0: the bias b of §8.3
+  core::forwardKinematics(model_.tree(), data_, q, v, a);  // leg θ̈ = 0: the bias b of humanoid.md §8.3
   for (Side s : {Side::left, Side::right}) {
     const int i = static_cast<int>(s);
     const LegBodies& leg = model_.leg(s);

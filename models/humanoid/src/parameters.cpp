@@ -33,7 +33,7 @@ int bodyIndex(const std::string& name) {
   return -1;
 }
 
-// §6.2 masses and §6.3 principal inertias, one side (the right side copies them).
+// humanoid.md §6.2 masses and humanoid.md §6.3 principal inertias, one side (the right side copies them).
 struct TableRow {
   const char* name;
   double mass, ixx, iyy, izz;

@@ -18,7 +18,7 @@ double wrapAngle(double angle) {
 
 namespace {
 
-// The branch-independent part of §5.1 (steps 1–3) for one chain and pose.
+// The branch-independent part of rrrur3.md §5.1 (steps 1–3) for one chain and pose.
 struct ChainIkSetup {
   int chain;
   const ChainGeometry* g;

@@ -14,7 +14,7 @@ void requirePositive(double value, const std::string& name) {
   if (!(value > 0.0)) throw core::InvalidInputError("rrrur3 parameter '" + name + "' must be > 0");
 }
 
-// Solid cylinder of radius r and length L along the body y-axis (§4.2).
+// Solid cylinder of radius r and length L along the body y-axis (rrrur3.md §4.2).
 core::RigidBodyInertia cylinder(double mass, double radius, double length, const Eigen::Vector3d& cog) {
   core::RigidBodyInertia b;
   b.mass = mass;
@@ -56,7 +56,7 @@ Model::Model(const Parameters& p) : parameters(p) {
     }
   }
   if (!(p.platformMass >= 0.0)) throw core::InvalidInputError("rrrur3 parameter 'm5' must be >= 0");
-  // Thin equilateral plate of side a = √3·h1514 in the x17–y17 plane, about G5 (§4.2).
+  // Thin equilateral plate of side a = √3·h1514 in the x17–y17 plane, about G5 (rrrur3.md §4.2).
   const double a = std::sqrt(3.0) * p.chain[0].h1514, m5 = p.platformMass;
   platform.mass = m5;
   platform.centerOfMass = p.platformCogAtCentre ? Eigen::Vector3d::Zero() : p.platformCog;

@@ -9,7 +9,7 @@ namespace mechsim::rrrur3 {
 namespace {
 
 // Q(R, r) = [[R, 0], [skew(r) R, R]]: a wrench in frame j (moment about origin j) expressed in
-// frame i about origin i; R = R_j^i, r = origin j in frame i (§6.1).
+// frame i about origin i; R = R_j^i, r = origin j in frame i (rrrur3.md §6.1).
 Matrix6d Q(const Eigen::Matrix3d& R, const Eigen::Vector3d& r) {
   Matrix6d m = Matrix6d::Zero();
   m.topLeftCorner<3, 3>() = R;
@@ -53,7 +53,7 @@ Vector6d NewtonEulerSolution::F45(int i) const { return expand(x, ne::F45(i), kF
 
 const std::vector<std::string>& NewtonEulerSolution::reactionNames() {
   static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;  // §6.3 order, e.g. chain1.F01x ... chain1.M01y, chain2.F01x, ...
+    std::vector<std::string> n;  // rrrur3.md §6.3 order, e.g. chain1.F01x ... chain1.M01y, chain2.F01x, ...
     for (const auto& [joint, comps] : std::initializer_list<std::pair<const char*, std::vector<const char*>>>{
              {"01", {"Fx", "Fy", "Fz", "Mx", "My"}},
              {"12", {"Fx", "Fy", "Fz", "My", "Mz"}},
@@ -128,7 +128,7 @@ void NewtonEulerSolver::factor(const Model& model, const std::array<ChainFrames,
     place(A_, row5, ne::F45(i), Q(g.R17in14.transpose(), g.r), kF45, 1.0);
   }
   factoredValid_ = false;  // until the checks below pass
-  // Type-II check on the well-scaled reduced matrix (§5.5); the 78×78 mixes units, so its own
+  // Type-II check on the well-scaled reduced matrix (rrrur3.md §5.5); the 78×78 mixes units, so its own
   // estimate only guards against an exactly zero pivot.
   reducedMatrix(frames, reduced_);
   reducedLu_.compute(reduced_);

@@ -16,7 +16,7 @@ void requireFinite(const Eigen::Vector3d& x, int i, const char* what) {
     throw core::InvalidInputError("rus6 inverse kinematics, " + legName(i) + ": non-finite " + what);
 }
 
-// θ̇ (or θ̈) from the closed form of J x = rhs (§5.4), J with columns x4 × (S − A), x4 × b, z8 × b.
+// θ̇ (or θ̈) from the closed form of J x = rhs (rus6.md §5.4), J with columns x4 × (S − A), x4 × b, z8 × b.
 Eigen::Vector3d solveLegJacobian(const LegKinematics& k, double d9, const Eigen::Vector3d& rhs) {
   Eigen::Vector3d x;
   x[0] = k.b.dot(rhs) / k.D;
@@ -48,7 +48,7 @@ void solveLegPosition(const Model& model, int i, const Eigen::Vector3d& S, int s
                                   std::to_string(sigma));
   const LegConstants& c = model.leg(i);
   const Thresholds& eps = model.parameters().eps;
-  // §5.2: v_y cos θ5 + v_z sin θ5 = K in the motor frame.
+  // rus6.md §5.2: v_y cos θ5 + v_z sin θ5 = K in the motor frame.
   const Eigen::Vector3d v = c.Q4.transpose() * (S - c.A);
   const double K = (v.squaredNorm() + c.d6 * c.d6 - c.d9 * c.d9) / (2.0 * c.d6);
   const double nu = std::hypot(v.y(), v.z());

@@ -26,7 +26,7 @@ void requireJointVector(const Eigen::VectorXd& x, const char* what) {
   if (!x.allFinite()) throw core::InvalidInputError(std::string("rus6: non-finite ") + what);
 }
 
-// [e3, n1, n2] of the S-joint ZXZ angles (§5.6) and its rate term Ė θ̇.
+// [e3, n1, n2] of the S-joint ZXZ angles (rus6.md §5.6) and its rate term Ė θ̇.
 Eigen::Matrix3d sJointRateMatrix(const Eigen::Vector3d& s) {
   Eigen::Matrix3d E;
   E << Eigen::Vector3d::UnitZ(), core::Rz(s[0]).col(0), core::Rz(s[0]) * core::Rx(s[1]).col(2);

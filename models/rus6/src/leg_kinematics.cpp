@@ -8,7 +8,7 @@ void setLegPosition(const Model& model, int i, const Eigen::Vector3d& theta, Leg
   const LegConstants& leg = model.leg(i);
   k.theta = theta;
   k.Q5 = leg.Q4 * core::Rx(theta[0]);
-  // x_7 = x_5 = x_4, so Q8 = Q4 Rx(θ5 + θ7) Rz(θ8) (§3.2).
+  // x_7 = x_5 = x_4, so Q8 = Q4 Rx(θ5 + θ7) Rz(θ8) (rus6.md §3.2).
   k.Q8 = leg.Q4 * core::Rx(theta[0] + theta[1]) * core::Rz(theta[2]);
   k.A = leg.A;
   k.a = leg.d6 * k.Q5.col(1);

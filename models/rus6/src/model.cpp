@@ -19,7 +19,7 @@ Model::Model(Parameters parameters) : p_(std::move(parameters)) {
     c.d6 = g.d6;
     c.d9 = g.d9;
   }
-  // The crank and rod lie along their local y, their CoMs at d_G2 and d_G3 from A and B (§2).
+  // The crank and rod lie along their local y, their CoMs at d_G2 and d_G3 from A and B (rus6.md §2).
   crank_ = {p_.m2, Eigen::Vector3d(0, p_.dG2, 0), p_.I25};
   rod_ = {p_.m3, Eigen::Vector3d(0, p_.dG3, 0), p_.I38};
   platform_ = {p_.mp, Eigen::Vector3d::Zero(), p_.Ipp};  // R_p is the platform CoM (R3)

@@ -12,7 +12,7 @@ namespace mechsim::rus6 {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kDependentTolerance = 1e-12;  // §4.5, m
+constexpr double kDependentTolerance = 1e-12;  // rus6.md §4.5, m
 
 void updateDependentArms(Parameters& p) {
   for (LegGeometry& leg : p.legs) {

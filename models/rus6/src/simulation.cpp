@@ -9,7 +9,7 @@ namespace {
 
 using System = ForwardDynamicsSystem;
 constexpr int nq = System::kPositions, nv = System::kVelocities, nc = System::kConstraints;
-constexpr double kInitialResidualLimit = 1e-10;  // §7.5 step 4
+constexpr double kInitialResidualLimit = 1e-10;  // rus6.md §7.5 step 4
 
 }  // namespace
 

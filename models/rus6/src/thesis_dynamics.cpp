@@ -18,7 +18,7 @@ constexpr int cF5 = 0, cM52 = 3, cM53 = 4, cT = 5, cF8 = 6, cM8 = 9, cF9 = 10;
 constexpr int rCrankF = 0, rCrankM = 3, rRodF = 6, rRodM = 9;
 constexpr int rPlatformF = 72, rPlatformM = 75;
 
-// U moment axis in frames 5 and 8 (§6.1 table).
+// U moment axis in frames 5 and 8 (rus6.md §6.1 table).
 void uAxisLocal(UMomentAxis axis, double theta7, double theta8, Eigen::Vector3d& u5, Eigen::Vector3d& u8) {
   const double c7 = std::cos(theta7), s7 = std::sin(theta7), c8 = std::cos(theta8), s8 = std::sin(theta8);
   if (axis == UMomentAxis::correct) {

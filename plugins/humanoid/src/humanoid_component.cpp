@@ -20,12 +20,12 @@ struct KeySpec {
   double (*get)(const HumanoidParameters&);
 };
 
-// id.mode defaults to this: "as the parameter set" (the sets differ only in id.mode, §6.5).
+// id.mode defaults to this: "as the parameter set" (the sets differ only in id.mode, humanoid.md §6.5).
 constexpr double kFromSet = -1.0;
 
 const KeySpec kKeys[] = {
     {"gravity", "m/s2", "gravity along -z", [](const HumanoidParameters& p) { return p.gravity; }},
-    {"mass.total", "kg", "total mass; scales every mass and inertia (spec 6.6)",
+    {"mass.total", "kg", "total mass; scales every mass and inertia (humanoid.md §6.6)",
      [](const HumanoidParameters& p) {
        double m = 0.0;
        for (const auto& b : p.bodies) m += b.mass;
@@ -111,7 +111,7 @@ HumanoidParameters HumanoidComponent::modelParameters() const {
     throw core::InvalidInputError("parameter 'parameter_set' must be an integer index");
   HumanoidParameters p = parameterSet(static_cast<int>(parameterSet_));
   const HumanoidParameters base = p;
-  // mass.total first: explicit keys win over its scaling (§6.6).
+  // mass.total first: explicit keys win over its scaling (humanoid.md §6.6).
   for (std::size_t i = 0; i < keys_.size(); ++i)
     if (keys_[i].name == "mass.total" && keys_[i].value != kKeys[i].get(base)) p.set(keys_[i].name, keys_[i].value);
   for (std::size_t i = 0; i < keys_.size(); ++i) {

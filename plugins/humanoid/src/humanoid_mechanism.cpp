@@ -43,7 +43,7 @@ HumanoidMechanism::HumanoidMechanism() : parameters_(humanoid::HumanoidParameter
   for (const char* c : {"pelvis.wx", "pelvis.wy", "pelvis.wz"}) d.velocityCoordinates.push_back({c, "rad/s", false});
   for (const char* c : {"pelvis.vx", "pelvis.vy", "pelvis.vz"}) d.velocityCoordinates.push_back({c, "m/s", false});
   for (const std::string& j : jointNames()) {
-    // Every joint takes a torque; a locked toe's adds to its locking reaction (spec §11.1).
+    // Every joint takes a torque; a locked toe's adds to its locking reaction (humanoid.md §11.1).
     d.positionCoordinates.push_back({j, "rad", true});
     d.velocityCoordinates.push_back({j, "rad", true});
     d.efforts.push_back({j + ".tau", "N.m", true});

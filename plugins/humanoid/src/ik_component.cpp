@@ -18,7 +18,7 @@ IkComponent::IkComponent() : HumanoidComponent(kKind, kDescription) {
   declareFrame("right.foot", "right.foot", Causality::input, foot_[1], "right foot point (ik.foot_point), toes frame");
   const auto& names = jointNames();
   std::vector<ValueRef> upper[3];
-  // Value references in §5 order: all positions, then all rates, then all accelerations.
+  // Value references in humanoid.md §5 order: all positions, then all rates, then all accelerations.
   for (std::size_t j = 0; j < 8; ++j)
     upper[0].push_back(addInput(names[14 + j] + ".in", &upperQ_[j], "rad", "upper-body joint angle, passed through"));
   for (std::size_t j = 0; j < 8; ++j)

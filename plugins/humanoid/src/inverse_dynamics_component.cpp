@@ -15,7 +15,7 @@ InverseDynamicsComponent::InverseDynamicsComponent()
   declareFrame("pelvis", "pelvis", Causality::input, pelvis_, "pelvis point c");
   const auto& names = jointNames();
   std::vector<ValueRef> q, v, a;
-  // Value references in §5 order: all positions, then all rates, then all accelerations.
+  // Value references in humanoid.md §5 order: all positions, then all rates, then all accelerations.
   for (std::size_t j = 0; j < names.size(); ++j) q.push_back(addInput(names[j], &joints_.q[j], "rad", "joint angle"));
   for (std::size_t j = 0; j < names.size(); ++j) v.push_back(addInput(names[j] + ".dot", &joints_.v[j], "rad/s", "joint rate"));
   for (std::size_t j = 0; j < names.size(); ++j)
@@ -96,7 +96,7 @@ void InverseDynamicsComponent::evaluateOutputs() {
   id_->compute(q_, v_, a_, stance, result_);
   if (physicalId_) physicalId_->compute(q_, v_, a_, stance, physical_);
   const humanoid::InverseDynamicsResult& ground = physicalId_ ? physical_ : result_;
-  // Double support, no support or a lifting foot: a status warning (spec §10.4), outputs still valid.
+  // Double support, no support or a lifting foot: a status warning (humanoid.md §10.4), outputs still valid.
   if (!ground.warning.empty()) warn(ground.warning);
   for (int j = 0; j < humanoid::kJoints; ++j) tau_[static_cast<std::size_t>(j)] = result_.tau[j];
   for (int i = 0; i < 6; ++i) baseResidual_[static_cast<std::size_t>(i)] = result_.baseResidual[i];

@@ -23,7 +23,7 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
   addPort("tau", Causality::input, tau);
   std::vector<ValueRef> init = declareFrame("init.pelvis", "init.pelvis", Causality::input, initPelvis_,
                                             "initial pelvis (read at exitInitialization)", {}, false);
-  // Value references in §5 order: all positions, then all rates.
+  // Value references in humanoid.md §5 order: all positions, then all rates.
   for (std::size_t j = 0; j < names.size(); ++j)
     iq.push_back(addInput("init." + names[j], &init_.q[j], "rad", "initial joint angle (read at exitInitialization)"));
   for (std::size_t j = 0; j < names.size(); ++j)

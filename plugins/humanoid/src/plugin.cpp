@@ -1,4 +1,4 @@
-// The humanoid plugin: the 28-DOF biped of the humanoid thesis (spec docs/mechanisms/humanoid.md)
+// The humanoid plugin: the 28-DOF biped of the humanoid thesis (docs/mechanisms/humanoid.md)
 // as components and as a Mechanism.
 #include "mechsim/humanoid_plugin/gait_component.hpp"
 #include "mechsim/humanoid_plugin/humanoid_mechanism.hpp"

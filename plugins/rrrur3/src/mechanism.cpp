@@ -28,7 +28,7 @@ Vector6d fixed6(const Eigen::VectorXd& v, const char* what) {
   return v;
 }
 
-// The DAE of §8.3 with the external load held at the mechanism's fe.* parameters.
+// The DAE of rrrur3.md §8.3 with the external load held at the mechanism's fe.* parameters.
 class ClosedLoopDae {
  public:
   ClosedLoopDae(const Model& model, const Vector6d& fe) : system_(model), dae_(system_) { system_.setExternalLoad(fe); }

@@ -18,7 +18,7 @@ PlantComponent::PlantComponent() : Rrrur3Component(kKind, kDescription) {
                  "initial platform task coordinate (Z-Y-Z) or its rate; assembled by IK on the branch codes");
   addParameter("restart_on_input_change", &restartOnInputChange_, "1",
                "0: IDA integrates through the held-torque steps (default); 1: re-initialise it consistently "
-               "whenever the torques change (spec 8.4 as written; trocar: 1.6x the CPU time, platform within 4e-7 m)");
+               "whenever the torques change (rrrur3.md §8.4; trocar: 1.6x the CPU time, platform within 4e-7 m)");
   declareExternalLoad();
   std::vector<ValueRef> tau;
   for (int k = 0; k < 6; ++k)

@@ -42,7 +42,8 @@ Rrrur3Component::Rrrur3Component(std::string kind, std::string description)
 }
 
 void Rrrur3Component::declareModelParameters() {
-  addParameter("parameter_set", &parameterSet_, "1", "0 = default (spec decisions), 1 = thesis (printed z57, G5 at centre)");
+  addParameter("parameter_set", &parameterSet_, "1",
+               "0 = default (rrrur3.md §4.3), 1 = thesis (printed z57, G5 at centre)");
   const rrrur3::Parameters defaults = rrrur3::Parameters::named("default");
   parameterNames_ = kModelParameters;
   parameterValues_.resize(parameterNames_.size());  // sized once: variables bind to its elements
@@ -57,7 +58,7 @@ void Rrrur3Component::declareModelParameters() {
 void Rrrur3Component::declareBranchCodes() {
   for (int i = 0; i < rrrur3::kChains; ++i)
     addParameter("chain" + std::to_string(i + 1) + ".code", &codes_[i], "1",
-                 "assembly branch code 4 b_A + 2 b_U + b_E (0..7, spec §5.2), default 0");
+                 "assembly branch code 4 b_A + 2 b_U + b_E (0..7, rrrur3.md §5.2), default 0");
 }
 
 void Rrrur3Component::declareTaskInputs() {

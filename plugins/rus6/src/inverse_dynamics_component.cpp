@@ -19,7 +19,7 @@ class InverseDynamicsComponent final : public ModelComponent {
       : ModelComponent("rus6.inverse_dynamics", "rus6 inverse dynamics: platform motion and tool loads -> actuator torques",
                        {"f_t", "m_t"}) {
     addParameter("formulation", &formulation_, "1",
-                 "0 = production path (§6.3), 1 = the thesis's 78x78 Newton-Euler system (§6.2)");
+                 "0 = production path (rus6.md §6.3), 1 = the thesis's 78x78 Newton-Euler system (rus6.md §6.2)");
     addParameter("u_moment_axis", &uAxis_, "1", "U-joint moment axis: 0 = correct (y7), 1 = thesis (y8; formulation 1 only)");
     const char* units[3][2] = {{"m", "rad"}, {"m/s", "rad/s"}, {"m/s2", "rad/s2"}};
     const char* suffix[3] = {"", "_dot", "_ddot"};
@@ -31,15 +31,15 @@ class InverseDynamicsComponent final : public ModelComponent {
         port.push_back(addInput(names[c], &task_[level][c], units[level][c / 3], "platform task coordinate (Z-Y-Z angles)"));
       addPort(ports[level], Causality::input, port);
     }
-    addInput("tool.f_t", &load_.force, "N", "tool force along world -z at R_p + Qp l_t (§4.3)");
-    addInput("tool.m_t", &load_.moment, "N.m", "tool moment along world -z (§4.3)");
+    addInput("tool.f_t", &load_.force, "N", "tool force along world -z at R_p + Qp l_t (rus6.md §4.3)");
+    addInput("tool.m_t", &load_.moment, "N.m", "tool moment along world -z (rus6.md §4.3)");
     const std::vector<ValueRef> inputs = allInputs();
     std::vector<ValueRef> tau;
     for (int i = 0; i < rus6::kLegs; ++i)
       tau.push_back(addOutput("leg" + std::to_string(i + 1) + ".tau", &result_.tau[i], "N.m",
                               "actuator torque t^i about +x4", inputs));
     addPort("tau", Causality::output, tau);
-    // Reactions, world components (§6 sign conventions).
+    // Reactions, world components (rus6.md §6 sign conventions).
     const std::pair<const char*, Eigen::Vector3d rus6::LegReactions::*> reactions[] = {
         {"F5_w", &rus6::LegReactions::F5}, {"M5_w", &rus6::LegReactions::M5}, {"F8_w", &rus6::LegReactions::F8},
         {"M8_w", &rus6::LegReactions::M8}, {"F9_w", &rus6::LegReactions::F9}};

@@ -89,7 +89,7 @@ class PlantComponent final : public ModelComponent {
  private:
   void onEnterInitialization(double tolerance, double startTime, double stopTime) override {
     ModelComponent::onEnterInitialization(tolerance, startTime, stopTime);
-    rus6::requirePhysicalInertias(model().parameters());  // §7.6: refuse before anything runs
+    rus6::requirePhysicalInertias(model().parameters());  // rus6.md §7.6: refuse before anything runs
     sdk::requireJacobianReuse("jacobian_reuse", jacobianReuse_);
   }
 

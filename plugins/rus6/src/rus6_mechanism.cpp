@@ -220,7 +220,7 @@ class Rus6Mechanism final : public Mechanism {
       try {
         dae_ = std::make_unique<Dae>(*model_);
       } catch (const std::exception&) {
-        return nullptr;  // the set is refused for forward dynamics (§7.6), e.g. 'thesis'
+        return nullptr;  // the set is refused for forward dynamics (rus6.md §7.6), e.g. 'thesis'
       }
     }
     return dae_.get();
@@ -233,7 +233,7 @@ class Rus6Mechanism final : public Mechanism {
       const core::PoseTrajectoryPoint p = trajectory.at(t);
       s.push_back({p.position, p.velocity, p.acceleration});
     }
-    TaskState outOfReach;  // R_p = (0, 0, 0.5): every leg out of reach (§10 test 10)
+    TaskState outOfReach;  // R_p = (0, 0, 0.5): every leg out of reach (rus6.md §10 test 10)
     outOfReach.position = (rus6::Vector6d() << 0, 0, 0.5, 0, 0, 0).finished();
     outOfReach.velocity = outOfReach.acceleration = rus6::Vector6d::Zero();
     s.push_back(outOfReach);

@@ -86,7 +86,8 @@ struct Rig {
     wire(ik, plant, "init.");
     wire(id, plant, "", idStatus == Status::warning);
   }
-  // The gait's pelvis is upright, θ_c = 0: the plant starts at the ZYZ singularity and warns (spec §7).
+  // The gait's pelvis is upright, θ_c = 0: the plant starts at the ZYZ singularity and warns (humanoid.md
+  // §7).
   void exitPlant() {
     ASSERT_EQ(plant.exitInitialization(), Status::warning) << plant.lastMessage();
     EXPECT_NE(plant.lastMessage().find("ZYZ rates singular at theta_c = 0"), std::string::npos) << plant.lastMessage();
@@ -156,7 +157,7 @@ TEST(HumanoidRobustness, ZmpWithoutNormalForceIsFlaggedUndefinedAndFinite) {
     ASSERT_EQ(set(*c, "gravity", 0.0), Status::ok);
   // The gait needs g > 0 for its pendulum: drive the chain from the g = 9.81 gait's pose at rest.
   ASSERT_EQ(set(rig.gait, "gravity", 9.81), Status::ok);
-  rig.idStatus = Status::warning;  // spec §10.4: f_z <= 0 warns "foot would lift"
+  rig.idStatus = Status::warning;  // humanoid.md §10.4: f_z <= 0 warns "foot would lift"
   rig.start(0.0);
   for (const char* n : {"pelvis.vx", "pelvis.wx.dot", "pelvis.vx.dot", "pelvis.vz.dot"}) ASSERT_EQ(set(rig.id, n, 0.0), Status::ok);
   for (const auto& j : jointNames()) {
@@ -185,7 +186,7 @@ TEST(HumanoidRobustness, ZmpWithoutNormalForceIsFlaggedUndefinedAndFinite) {
     // without forces: 1e-9 m).
     EXPECT_NEAR(value("zmp.x"), Sx, 1e-9) << kind;
     EXPECT_NEAR(value("zmp.y"), Sy, 1e-9) << kind;
-    // Every output finite, but the plant's ZYZ rates: NaN at θ_c = 0 (spec §7).
+    // Every output finite, but the plant's ZYZ rates: NaN at θ_c = 0 (humanoid.md §7).
     const auto refs = outputs(*c);
     const auto values = read(*c);
     for (std::size_t i = 0; i < refs.size(); ++i) {
@@ -207,7 +208,7 @@ TEST(HumanoidRobustness, PlantProjectsAnInconsistentInitialStateOntoTheConstrain
   EXPECT_GT(get(rig.plant, "init.velocity_projection"), 1e-3);           // |J ν0| removed
   EXPECT_EQ(get(rig.plant, "left.toe"), 0.0);
   for (int k = 0; k < 10; ++k) ASSERT_EQ(rig.plant.doStep(0.1 + k * 1e-3, 1e-3), Status::ok) << rig.plant.lastMessage();
-  EXPECT_LT(get(rig.plant, "constraint_residual"), 1e-8);  // spec §11.6 item 4
+  EXPECT_LT(get(rig.plant, "constraint_residual"), 1e-8);  // humanoid.md §11.6 item 4
 }
 
 TEST(HumanoidRobustness, PlantWeldForceAtStartAnswersTheTorquesApplied) {

@@ -1,7 +1,7 @@
-// V35: variable names, units, causality and value references follow spec §5 and §12. The names
-// are written out here from the §5 table (not taken from the code), so a renamed or reordered joint
-// fails. ZYZ at θ_c = 0 (spec §7): the degenerate branch ψ = 0 with a warning naming the convention,
-// and the plant's ZYZ rates NaN with a warning; away from it they are E⁻¹ω.
+// V35: variable names, units, causality and value references follow humanoid.md §5 and §12. The names
+// are written out here from the humanoid.md §5 table (not taken from the code), so a renamed or reordered
+// joint fails. ZYZ at θ_c = 0 (humanoid.md §7): the degenerate branch ψ = 0 with a warning naming the
+// convention, and the plant's ZYZ rates NaN with a warning; away from it they are E⁻¹ω.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -59,7 +59,7 @@ TEST(HumanoidInterface, JointVariablesFollowTheSpecTable) {
   IkComponent ik;
   InverseDynamicsComponent id;
   PlantComponent plant;
-  // Positions before rates (before accelerations), each group in ν order (§5).
+  // Positions before rates (before accelerations), each group in ν order (humanoid.md §5).
   const auto ikQ = checkGroup(ik, "", Causality::output, "rad"), ikV = checkGroup(ik, ".dot", Causality::output, "rad/s"),
              ikA = checkGroup(ik, ".ddot", Causality::output, "rad/s2");
   EXPECT_LT(ikQ.second, ikV.first);
@@ -73,7 +73,7 @@ TEST(HumanoidInterface, JointVariablesFollowTheSpecTable) {
   const auto plQ = checkGroup(plant, "", Causality::output, "rad"), plV = checkGroup(plant, ".dot", Causality::output, "rad/s");
   EXPECT_LT(plQ.second, plV.first);
 
-  // Plant pelvis state (§5, §12: quaternion and ZYZ, ω and v of point c), outputs with SI units.
+  // Plant pelvis state (humanoid.md §5, §12: quaternion and ZYZ, ω and v of point c), outputs with SI units.
   const auto vars = byName(plant);
   const std::map<std::string, std::string> pelvis = {
       {"pelvis.qw", "1"},     {"pelvis.qx", "1"},     {"pelvis.qy", "1"},     {"pelvis.qz", "1"},
@@ -87,10 +87,10 @@ TEST(HumanoidInterface, JointVariablesFollowTheSpecTable) {
     EXPECT_EQ(it->second.causality, Causality::output) << name;
     EXPECT_EQ(it->second.unit, unit) << name;
   }
-  // No feedthrough (§12): the state outputs depend on no input of the step.
+  // No feedthrough (humanoid.md §12): the state outputs depend on no input of the step.
   for (const char* n : {"pelvis.qw", "pelvis.theta", "left.knee", "left.knee.dot", "pelvis.theta.dot"})
     for (ValueRef r : vars.at(n).dependsOn) EXPECT_NE(vars.at("left.knee.tau").valueRef, r) << n;
-  // Each version appends (§5: value references never change between versions): 1.1 the ZYZ rates
+  // Each version appends (humanoid.md §5: value references never change between versions): 1.1 the ZYZ rates
   // in φ, θ, ψ order, 1.2 fd.jacobian_reuse and the nine solver.* counters after them.
   const auto count = static_cast<ValueRef>(plant.info().variables.size());
   EXPECT_EQ(vars.at("pelvis.phi.dot").valueRef, count - 13);

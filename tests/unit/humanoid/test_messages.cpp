@@ -1,6 +1,6 @@
 // V40: error and warning messages name the component, the chain and the reason (IK, ZYZ, CoP /
 // lifting foot, double support, R0 range). The component kind comes from info().kind; the chain
-// and reason texts are those of spec §8.2, §7, §10.4 and §9.3.
+// and reason texts are those of humanoid.md §8.2, §7, §10.4 and §9.3.
 #include <gtest/gtest.h>
 
 #include "component_driver.hpp"

@@ -1,4 +1,4 @@
-// Loop-closure constraints of spec §8.2: Φ vanishes on IK solutions, G = ∂Φ/∂q there, and
+// Loop-closure constraints of rrrur3.md §8.2: Φ vanishes on IK solutions, G = ∂Φ/∂q there, and
 // γ = J̇ v equals the difference of G along the motion.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Closed-form IK, branch codes, rate IK and IK errors (spec §5; tests V5, V6, V10, V12 (joints)).
+// Closed-form IK, branch codes, rate IK and IK errors (rrrur3.md §5; tests V5, V6, V10, V12 (joints)).
 #include <gtest/gtest.h>
 
 #include <set>
@@ -27,9 +27,10 @@ TEST(Rrrur3Ik, V5_EveryBranchClosesAndContainsTheGenerator) {
     bool found = false;
     for (const ChainSolution& s : all) {
       EXPECT_TRUE(codes.insert(s.code).second) << "duplicate code " << s.code;
-      // Closed form from exact data: round-off of a few atan2/acos on O(0.3 m) lengths (spec: 1e-12).
+      // Closed form from exact data: round-off of a few atan2/acos on O(0.3 m) lengths (rrrur3.md V5: 1e-12).
       EXPECT_LT(test::closureError(chainFrames(model.chain[i], s.q), pose), 1e-12) << "code " << s.code;
-      // Wrapped angles equal to round-off amplified by 1/sin θ98 near fully stretched arms: 1e-9 (spec).
+      // Wrapped angles equal to round-off amplified by 1/sin θ98 near fully stretched arms: 1e-9 (rrrur3.md
+      // V5).
       found = found || test::wrappedDistance(s.q, q) < 1e-9;
     }
     EXPECT_TRUE(found) << "chain " << i + 1 << " sample " << n << ": generating q not among " << all.size();
@@ -143,7 +144,7 @@ TEST(Rrrur3Ik, V12_JointsAreThreeFoldSymmetric) {
     } catch (const core::UnreachableError&) {
       continue;
     }
-    for (int i = 0; i < kChains; ++i)  // round-off of the rotated data: 1e-10 (spec)
+    for (int i = 0; i < kChains; ++i)  // round-off of the rotated data: 1e-10 (rrrur3.md V12)
       EXPECT_LT(test::wrappedDistance(qr.segment<6>(6 * ((i + 1) % 3)), q.segment<6>(6 * i)), 1e-10);
     ++checked;
   }

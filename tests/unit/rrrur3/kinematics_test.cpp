@@ -1,4 +1,4 @@
-// Chain forward kinematics, Jacobian and rate recursion of the rrrur3 model (spec §3, §5.3, §7.1;
+// Chain forward kinematics, Jacobian and rate recursion of the rrrur3 model (rrrur3.md §3, §5.3, §7.1;
 // tests V1, V2, V7).
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@ namespace {
 
 using Matrix4d = Eigen::Matrix4d;
 
-// The thesis's elementary homogeneous matrices T_z1..T_z6 (§3.1, with E3: T_z6(3,3) = 1).
+// The thesis's elementary homogeneous matrices T_z1..T_z6 (rrrur3.md §3.1, with E3: T_z6(3,3) = 1).
 Matrix4d Tz(int kind, double value) {
   Matrix4d T = Matrix4d::Identity();
   if (kind <= 3) {
@@ -151,7 +151,7 @@ TEST(Rrrur3Kinematics, V7_JacobianDeterminantFormula) {
     const Vector6d q = test::randomChainQ(rng);
     const double expected = g.h87 * g.h109 * g.h1312 * std::sin(q[2]) * std::cos(q[4]) * std::sin(q[1] + q[2] + q[3]);
     const double det = chainJacobian(chainFrames(model.chain[i], q)).determinant();
-    // LU determinant of a 6×6 with O(0.3 m) entries: relative round-off ~1e-14; 1e-10 per spec, with
+    // LU determinant of a 6×6 with O(0.3 m) entries: relative round-off ~1e-14; 1e-10 per rrrur3.md V7, with
     // an absolute floor at 1e-10 of the largest possible value for near-zero samples.
     const double scale = g.h87 * g.h109 * g.h1312;
     EXPECT_NEAR(det, expected, 1e-10 * std::max(std::abs(expected), 1e-3 * scale)) << "chain " << i + 1;

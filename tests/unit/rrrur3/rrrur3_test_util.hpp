@@ -12,7 +12,7 @@
 
 namespace mechsim::rrrur3::test {
 
-inline constexpr int kRandomSamples = 200;  // spec §11: "random" means at least 100 seeded samples
+inline constexpr int kRandomSamples = 200;  // rrrur3.md §11: "random" means at least 100 seeded samples
 
 inline Vector6d randomChainQ(std::mt19937& rng) {
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
@@ -21,7 +21,7 @@ inline Vector6d randomChainQ(std::mt19937& rng) {
   return q;
 }
 
-// Max-norm of T_017 − T_0P (rotation entries unitless, lengths in m), as §5.1 measures closure.
+// Max-norm of T_017 − T_0P (rotation entries unitless, lengths in m), as rrrur3.md §5.1 measures closure.
 inline double closureError(const ChainFrames& f, const PlatformPose& pose) {
   return std::max((f.R17 - pose.R).cwiseAbs().maxCoeff(), (f.P - pose.P).cwiseAbs().maxCoeff());
 }

@@ -1,6 +1,6 @@
 // Statics and inverse dynamics: the 78×78 Newton–Euler system, the reduced 18×18 and the
-// multiplier form against each other and against equilibrium, virtual power and linearity (spec §6,
-// §7; tests V12 (torques), V13–V19).
+// multiplier form against each other and against equilibrium, virtual power and linearity (rrrur3.md §6,
+// rrrur3.md §7; tests V12 (torques), V13–V19).
 #include <gtest/gtest.h>
 
 #include "mechsim/rrrur3/closed_loop.hpp"
@@ -12,7 +12,7 @@
 namespace mechsim::rrrur3 {
 namespace {
 
-constexpr double kTorqueTolerance = 1e-10;  // N·m, spec V13/V18: well above LU round-off (~1e-13 here)
+constexpr double kTorqueTolerance = 1e-10;  // N·m, rrrur3.md V13/V18: well above LU round-off (~1e-13 here)
 
 struct RandomState {
   PlatformPose pose;
@@ -145,7 +145,7 @@ TEST(Rrrur3Statics, V15_GlobalEquilibrium) {
     addForce(model.platform.mass * model.gravity, loads.platform.cog);
     addForce(loads.externalAtP.force, s.pose.P);
     moment += loads.externalAtP.moment;
-    // Loads of O(1) N and N·m at 0.2 m: round-off ~1e-14; 1e-10 per spec.
+    // Loads of O(1) N and N·m at 0.2 m: round-off ~1e-14; 1e-10 per rrrur3.md V15.
     EXPECT_LT(force.cwiseAbs().maxCoeff(), 1e-10);
     EXPECT_LT(moment.cwiseAbs().maxCoeff(), 1e-10);
   }

@@ -1,4 +1,4 @@
-// Forward-dynamics building blocks (spec §7, §10 tests 17, 18 and the instantaneous inverse ↔
+// Forward-dynamics building blocks (rus6.md §7, §10 tests 17, 18 and the instantaneous inverse ↔
 // forward consistency): refusal of non-physical inertias, constraint Jacobians against finite
 // differences, the mass matrix, consistent initial values.
 #include <gtest/gtest.h>
@@ -109,7 +109,7 @@ TEST(Rus6ForwardDynamics, ConsistentInitialValuesFromIk) {
       scale = std::max(scale, statics.legs[i].F9.cwiseAbs().maxCoeff());
       worst = std::max(worst, (atRest.y().segment<3>(nq + nv + 3 * i) - statics.legs[i].F9).cwiseAbs().maxCoeff());
     }
-    EXPECT_LT(worst, 1e-9 * scale);  // λ_i is the S-joint force F9 (§7.2)
+    EXPECT_LT(worst, 1e-9 * scale);  // λ_i is the S-joint force F9 (rus6.md §7.2)
     // On the trajectory at 4.5 s with its inverse-dynamics torques.
     const IkSolution moving = solveTrajectory(model, 4.5, mode);
     ForwardSimulation onPath(model, {}, constantTorques(trajectoryTorques(model, 4.5, mode)));

@@ -1,4 +1,4 @@
-// Spec §10 tests 14 and 15: statics at the home pose and the affine dependence on the tool loads.
+// rus6.md §10 tests 14 and 15: statics at the home pose and the affine dependence on the tool loads.
 #include <gtest/gtest.h>
 
 #include "mechsim/rus6/inverse_dynamics.hpp"

@@ -1,5 +1,5 @@
-// Spec §10 tests 6, 8, 10: symmetry of the IK, the thesis's quaternion chains against the matrix
-// chains, and the errors of §5.8 (each naming the leg and the reason).
+// rus6.md §10 tests 6, 8, 10: symmetry of the IK, the thesis's quaternion chains against the matrix
+// chains, and the errors of rus6.md §5.8 (each naming the leg and the reason).
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -35,7 +35,7 @@ TEST(Rus6IkSymmetry, HomePoseMirrorsOddAndEvenLegs) {
     EXPECT_NEAR(std::remainder(odd[0] + even[0] - M_PI, 2 * M_PI), 0.0, 1e-12);
     EXPECT_NEAR(odd[1], -even[1], 1e-12);
     EXPECT_NEAR(odd[2], even[2], 1e-12);
-    // Mode A: cranks outward (U centres outside the base circle); mode B inward (§5.3).
+    // Mode A: cranks outward (U centres outside the base circle); mode B inward (rus6.md §5.3).
     for (int i = 0; i < kLegs; ++i) {
       const double radius = ik.legs[i].k.B.head<2>().norm();
       if (mode == AssemblyMode::A) EXPECT_GT(radius, 0.15);
@@ -71,7 +71,7 @@ TEST(Rus6IkSymmetry, RotatingThePoseBy120DegreesShiftsTheLegsByTwo) {
     }
 }
 
-// The thesis's quaternion algebra (§3.1), written out independently of Eigen::Quaterniond.
+// The thesis's quaternion algebra (rus6.md §3.1), written out independently of Eigen::Quaterniond.
 using Quat = Eigen::Vector4d;  // (q0, q1, q2, q3)
 Quat product(const Quat& p, const Quat& q) {
   return {p[0] * q[0] - p[1] * q[1] - p[2] * q[2] - p[3] * q[3], p[0] * q[1] + p[1] * q[0] + p[2] * q[3] - p[3] * q[2],

@@ -1,5 +1,5 @@
-// rus6 parameters as data: the two named sets (§4.6), overrides by name, the dependent-value check
-// of §4.5 and the §7.6 refusal of non-physical inertias.
+// rus6 parameters as data: the two named sets (rus6.md §4.6), overrides by name, the dependent-value check
+// of rus6.md §4.5 and the rus6.md §7.6 refusal of non-physical inertias.
 #include <gtest/gtest.h>
 
 #include "mechsim/core/error.hpp"
@@ -60,7 +60,7 @@ TEST(Rus6Parameters, OverridesByNameKeepDependentsAndSymmetry) {
 
 TEST(Rus6Parameters, InconsistentDependentValueIsRejectedByName) {
   Parameters p = parameterSet("thesis");
-  setParameter(p, "leg4.l_b", 0.075 + 2e-12);  // beyond the 1e-12 m tolerance of §4.5
+  setParameter(p, "leg4.l_b", 0.075 + 2e-12);  // beyond the 1e-12 m tolerance of rus6.md §4.5
   const std::string why = messageOf([&] { Model{p}; });
   EXPECT_NE(why.find("leg 4: l_b"), std::string::npos) << why;
   EXPECT_NE(why.find("d6 - d_G2"), std::string::npos) << why;

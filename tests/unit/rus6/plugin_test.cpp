@@ -1,5 +1,5 @@
 // The rus6 plugin layer: component lifecycle and errors, parameters given explicitly, the branch
-// change warning (§7.7), determinism of save/restore (§10 test 23), and every member of the
+// change warning (rus6.md §7.7), determinism of save/restore (rus6.md §10 test 23), and every member of the
 // Mechanism contract.
 #include <gtest/gtest.h>
 
@@ -89,7 +89,7 @@ TEST(Rus6Plugin, PlantRefusesTheThesisSet) {
       << plant->lastMessage();
 }
 
-// Parameters that differ between the `thesis` and `default` sets (the inertias of §4.6), as the
+// Parameters that differ between the `thesis` and `default` sets (the inertias of rus6.md §4.6), as the
 // component names them, each set explicitly to its `default` value (= its start value).
 void setDifferingParametersToDefault(Component& c) {
   const rus6::Parameters thesis = rus6::parameterSet("thesis"), defaults = rus6::parameterSet("default");
@@ -131,7 +131,7 @@ TEST(Rus6Plugin, ParameterGivenExplicitlyOverridesTheSetEvenAtItsStartValue) {
 // Gravity off, no torques, the platform thrown up and sideways (1 m/s up, 0.3 m/s along x) from
 // home: like a slider-crank, the cranks reach full extension (their dead centres) and carry
 // through, so σ_i flips; the sideways part makes the legs reach it at different steps. Each step
-// with flips returns a warning naming exactly the legs that flipped (§7.7), the work of the step is
+// with flips returns a warning naming exactly the legs that flipped (rus6.md §7.7), the work of the step is
 // kept, and steps without a flip are ok.
 TEST(Rus6Plugin, PlantWarnsNamingTheLegWhoseBranchChanges) {
   auto plant = rus6_plugin::makePlantComponent();
@@ -188,7 +188,7 @@ TEST(Rus6Plugin, InverseDynamicsFormulationsAgreeAndThesisAxisNeedsTheThesisSyst
     ASSERT_EQ(c->exitInitialization(), Status::ok) << c->lastMessage();
   }
   const Eigen::VectorXd a = getPort(*production, "tau"), b = getPort(*thesis, "tau");
-  EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-9 * b.cwiseAbs().maxCoeff());  // §6.3 step 7
+  EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-9 * b.cwiseAbs().maxCoeff());  // rus6.md §6.3 step 7
   auto wrong = rus6_plugin::makeInverseDynamicsComponent();
   set(*wrong, "u_moment_axis", 1);
   EXPECT_EQ(wrong->enterInitialization(0, 0, 1), Status::error);
@@ -252,7 +252,7 @@ TEST(Rus6Plugin, MechanismContract) {
   double e = 0;
   ASSERT_TRUE(mechanism->energy(joints, e));
   EXPECT_NEAR(e, rus6::mechanismEnergy(model, solveTrajectory(model, 4.5, rus6::AssemblyMode::A)).total(), 1e-12);
-  // The DAE: consistent values have a residual ≤ 1e-10 (§7.5).
+  // The DAE: consistent values have a residual ≤ 1e-10 (rus6.md §7.5).
   const DaeModel* dae = mechanism->dae();
   ASSERT_NE(dae, nullptr);
   Eigen::VectorXd y, yp, r;

@@ -1,5 +1,5 @@
 #pragma once
-// The RUS thesis test motion (App. B; spec rus6.md §4.4) as a trajectory.quintic instance, initialised
+// The RUS thesis test motion (App. B; rus6.md §4.4) as a trajectory.quintic instance, initialised
 // at t = 0 and ready to step: p_i = (0, 0, 0.3) m, p_f = (0.07, 0.15, 0.25) m, β_i = 0,
 // β_f = (15°, 30°, 5°) exactly (erratum T10: the thesis's radian values are truncated), t_f = 10 s.
 #include <memory>

@@ -1,6 +1,6 @@
 // The angular outputs of trajectory.quintic on the thesis motion: ω against central differences of
 // R(t) = Rz(α) Ry(β) Rz(γ) built from the block's own angle outputs (Ṙ Rᵀ = skew ω), ω̇ against the
-// difference of its ω output, and both against the closed form of spec rus6.md §5.1.
+// difference of its ω output, and both against the closed form of rus6.md §5.1.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -52,8 +52,8 @@ Matrix3d rotation(const Vector3d& zyz) {
 constexpr double kTimes[] = {0.5, 2.0, 3.7, 5.0, 6.3, 9.1};
 
 TEST(TrajectoryRates, AngularVelocityAndAccelerationMatchCentralDifferences) {
-  // h = 1e-5 s (spec rus6.md §10.3): truncation h²/6 |d³/dt³| ≲ 1e-12 for this slow motion, rounding
-  // eps/h ≈ 1e-11; the spec's 1e-9 bound is well above both.
+  // h = 1e-5 s (rus6.md §10 test 3): truncation h²/6 |d³/dt³| ≲ 1e-12 for this slow motion, rounding
+  // eps/h ≈ 1e-11; the 1e-9 bound of rus6.md §10 test 3 is well above both.
   const double h = 1e-5;
   for (double t : kTimes) {
     const auto s = samplesAround(t, h);

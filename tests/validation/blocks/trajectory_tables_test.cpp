@@ -1,7 +1,7 @@
 // trajectory.quintic, driven through its Component interface, reproduces the Appendix B tables of
 // the RUS thesis ((B13) linear, (B14) angular) at t = 0..10 s to the printed digits.
 //
-// The thesis truncates, it does not round (spec rus6.md §8): x(1) = 5.99e-4 is printed 0.5e-3. An
+// The thesis truncates, it does not round (rus6.md §8): x(1) = 5.99e-4 is printed 0.5e-3. An
 // exact value x matches a printed p when sign(x) = sign(p) and 0 ≤ |x| − |p| < one unit in p's last
 // printed digit; a printed 0 and the thesis's floating-point noise (|p| < 1e-15) match |x| < 1e-12.
 // The lower bound allows 1e-12 |p| of rounding for entries the thesis prints exactly (7.5°, 0.07).

@@ -19,7 +19,7 @@ inline Eigen::VectorXd randomHumanoidState(std::mt19937& rng) {
   q.segment<3>(4) << u(rng), u(rng), u(rng);
   for (int leg = 0; leg < 2; ++leg) {
     const int i = 7 + 7 * leg;
-    // Inside the branches of §8.2 and away from the singular sets: θ_76 ∈ [0.2, 2.4],
+    // Inside the branches of humanoid.md §8.2 and away from the singular sets: θ_76 ∈ [0.2, 2.4],
     // |θ_54| ≤ 1.1, |θ_109| ≤ 1.1; pitch and yaw anywhere in (−π, π).
     q.segment<7>(i) << 3.0 * u(rng), 1.1 * u(rng), 1.3 + 1.1 * u(rng), 3.0 * u(rng), 1.1 * u(rng), 3.0 * u(rng), 0.0;
   }

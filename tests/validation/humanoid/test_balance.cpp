@@ -17,7 +17,7 @@ TEST(HumanoidBalance, PlanarGaitZmpLeavesTheSoleBalancedGaitKeepsItInside) {
   GaitParameters gp;
   const ZmpExcursion planar = zmpExcursion(model, gp, 0.01);
   EXPECT_FALSE(planar.insideSole);
-  EXPECT_GT(planar.maxLateral, 0.1);  // spec §10.4: about 0.2 m medial
+  EXPECT_GT(planar.maxLateral, 0.1);  // humanoid.md §10.4: about 0.2 m medial
   gp.swayPivot = balancedSwayPivot(model, gp);
   const ZmpExcursion balanced = zmpExcursion(model, gp, 0.001);
   std::printf("planar: max lateral ZMP offset %.4f m; balanced: pivot %.5f m, lateral %.4f m, forward [%.4f, %.4f] m, "

@@ -1,7 +1,7 @@
 // V23: physical-mode inverse dynamics in double support returns the minimum-norm split of the
 // ground wrench between the two feet (moments weighted by 1/ℓ², ℓ = physical.ds_length), with the
-// spec's warning. The references are independent of the solver: the total ground wrench from the
-// CoM accelerations (Newton–Euler of the whole body) and the optimality condition of a weighted
+// warning of humanoid.md §10.4. The references are independent of the solver: the total ground wrench from
+// the CoM accelerations (Newton–Euler of the whole body) and the optimality condition of a weighted
 // least-norm problem (λ ⟂_W every equal-and-opposite wrench pair).
 #include <gtest/gtest.h>
 

@@ -103,7 +103,7 @@ TEST(HumanoidNoc, TdotMatchesFiniteDifferenceAndThesisFormOnlyInPlane) {
   };
   noc.update(s.q, s.v);
   const Eigen::VectorXd fd = centralDifference(Tat, 0.0, 1e-6);
-  // Spec V13: 1e-7 (central difference, h = 1e-6).
+  // humanoid.md V13: 1e-7 (central difference, h = 1e-6).
   EXPECT_LT((fd - Eigen::Map<const Eigen::VectorXd>(noc.Tdot().data(), noc.Tdot().size())).cwiseAbs().maxCoeff(), 1e-7);
 
   // V18: the thesis Ṫ (axis derivatives dropped) gives the same b on the planar gait, not in 3D.
@@ -207,7 +207,7 @@ TEST(HumanoidPhysicalMode, GroundWrenchBalancesTheBaseRows) {
     const int st = g.stance[0] ? 0 : 1;
     EXPECT_LT((r.foot[st].force - f).norm(), 1e-9 * f.norm());  // round-off of O(600) N sums
     EXPECT_TRUE(r.foot[st].normalPositive);
-    // Spec §10.4: the planar gait puts the CoP on the inner side of the stance foot, ~0.2 m.
+    // humanoid.md §10.4: the planar gait puts the CoP on the inner side of the stance foot, ~0.2 m.
     const double inward = -sideSign(st == 0 ? Side::left : Side::right) * (r.foot[st].cop.y() - g.ankle[st].position.y());
     EXPECT_GT(inward, 0.1) << run.t[i];
     EXPECT_FALSE(r.foot[st].copInsideSole);

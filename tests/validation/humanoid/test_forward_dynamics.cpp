@@ -1,4 +1,4 @@
-// Forward dynamics of the humanoid (spec §11, V30–V34): the GGL DAE of HumanoidSystem through the
+// Forward dynamics of the humanoid (humanoid.md §11, V30–V34): the GGL DAE of HumanoidSystem through the
 // core IDA wrapper, with the stance foot welded and the support switched at step boundaries.
 #include <gtest/gtest.h>
 
@@ -83,7 +83,7 @@ TEST(HumanoidForwardDynamics, FreeFlightConservesMomentumAndEnergy) {
     maxNormError = std::max(maxNormError, std::abs(fd.q().head<4>().norm() - 1.0));
   }
   const core::Vector6d h1 = momentum(m, fd.q(), fd.v());
-  // 1e-6 relative (spec §11.6 item 1) at rtol 1e-10.
+  // 1e-6 relative (humanoid.md §11.6 item 1) at rtol 1e-10.
   EXPECT_LT((h1.tail<3>() - h0.tail<3>()).norm(), 1e-6 * h0.tail<3>().norm());
   EXPECT_LT((h1.head<3>() - h0.head<3>()).norm(), 1e-6 * h0.head<3>().norm());
   EXPECT_NEAR(fd.energy(), E0, 1e-6 * E0);
@@ -97,7 +97,7 @@ TEST(HumanoidForwardDynamics, FreeFlightConservesMomentumAndEnergy) {
 }
 
 TEST(HumanoidForwardDynamics, FreeFlightWithGravityFallsAsOneBody) {
-  // V31 (spec §11.6 item 2): no contact, zero torques, g = 9.81: E constant, P_z(t) = P_z(0) − M g t,
+  // V31 (humanoid.md §11.6 item 2): no contact, zero torques, g = 9.81: E constant, P_z(t) = P_z(0) − M g t,
   // P_x, P_y and L about the CoM constant (gravity acts at the CoM).
   const HumanoidModel m;
   double M = 0.0;
@@ -119,7 +119,7 @@ TEST(HumanoidForwardDynamics, FreeFlightWithGravityFallsAsOneBody) {
     worstL = std::max(worstL, (h.head<3>() - h0.head<3>()).norm());
     worstE = std::max(worstE, std::abs(fd.energy() - E0));
   }
-  // 1e-6 relative (spec §11.6 item 1, the same integrator settings): P against the momentum the fall
+  // 1e-6 relative (humanoid.md §11.6 item 1, the same integrator settings): P against the momentum the fall
   // builds over 1 s (M g · 1 s = 589 N·s), L and E against their initial values.
   EXPECT_LT(worstP, 1e-6 * M * g);
   EXPECT_LT(worstL, 1e-6 * h0.head<3>().norm());
@@ -197,9 +197,9 @@ TEST(HumanoidForwardDynamics, SingleSupportHoldStaysAtRest) {
   for (int k = 1; k <= 4; ++k) {
     fd.advanceTo(0.25 * k);
     drift = std::max({drift, (fd.q() - ref.q).cwiseAbs().maxCoeff(), fd.v().cwiseAbs().maxCoeff()});
-    EXPECT_LT(fd.constraintResidual(), 1e-8);  // V34: |Φ| and |J ν| (spec: 1e-8)
+    EXPECT_LT(fd.constraintResidual(), 1e-8);  // V34: |Φ| and |J ν| (humanoid.md §11.6 item 4: 1e-8)
   }
-  // 1e-6 over 1 s (spec V32): the equilibrium is unstable (IPM), so this bounds IDA's error growth.
+  // 1e-6 over 1 s (humanoid.md V32): the equilibrium is unstable (IPM), so this bounds IDA's error growth.
   EXPECT_LT(drift, 1e-6);
   std::printf("single-support hold 1 s: max |q - q0|, |v| = %.2e\n", drift);
 }
@@ -210,8 +210,8 @@ TEST(HumanoidForwardDynamics, InverseToForwardRoundTripAlongTheGaitWithSwitching
   const HumanoidModel m;
   Reference ref(m), inside(m);
   ForwardDynamicsOptions o;
-  // The spec suggests rtol 1e-9; at that setting this open-loop run ends 4.6e-4 rad off (the error
-  // grows ~e^{10 t}: stance knee, then the light swing foot's ankle roll) and scales with the
+  // humanoid.md §11.6 item 3 first planned rtol 1e-9; at that setting this open-loop run ends 4.6e-4 rad off
+  // (the error grows ~e^{10 t}: stance knee, then the light swing foot's ankle roll) and scales with the
   // tolerance, so the 1e-5 bound needs 1e-11.
   o.rtol = 1e-11;
   o.atol = 1e-13;
@@ -233,7 +233,7 @@ TEST(HumanoidForwardDynamics, InverseToForwardRoundTripAlongTheGaitWithSwitching
     worstNorm = std::max(worstNorm, std::abs(fd.q().head<4>().norm() - 1.0));
   }
   ASSERT_EQ(fd.impacts().size(), 2u);  // at 0.5 s and at 1.0 s
-  // Spec §11.6 item 3: 1e-5 over the run (open-loop unstable, e^{w·1 s} ≈ 38), impact ≤ 1e-6 m/s.
+  // humanoid.md §11.6 item 3: 1e-5 over the run (open-loop unstable, e^{w·1 s} ≈ 38), impact ≤ 1e-6 m/s.
   EXPECT_LT(worstAngle, 1e-5);
   EXPECT_LT(worstPelvis, 1e-5);
   EXPECT_LT(fd.impacts()[0].impactVelocity, 1e-6);

@@ -1,4 +1,4 @@
-// Gait generator (V2, V3): §9.6 reference numbers, analytic derivatives vs central differences.
+// Gait generator (V2, V3): humanoid.md §9.6 reference numbers, analytic derivatives vs central differences.
 #include <gtest/gtest.h>
 
 #include "mechsim/core/error.hpp"
@@ -14,7 +14,7 @@ TEST(HumanoidGait, ReferenceNumbersR0AndR1) {
   GaitParameters r0;
   r0.mode = GaitMode::R0;
   const Gait g0(r0), g1{GaitParameters{}};
-  // §9.6 prints 6 decimals: tolerance half a unit of the last digit.
+  // humanoid.md §9.6 prints 6 decimals: tolerance half a unit of the last digit.
   EXPECT_NEAR(g0.omega(), 3.640983, 5e-7);
   EXPECT_NEAR(g0.sample(0.0).pelvis.velocity.x(), 1.281733, 5e-7);
   EXPECT_NEAR(g0.sample(0.125).pelvis.position.x(), 0.0, 1e-15);

@@ -18,17 +18,17 @@ using namespace humanoid;
 
 TEST(HumanoidModel, MassTableAndZeroPoseComposite) {
   const HumanoidModel model;
-  // §6.2 masses sum to 60.0000 kg (printed to 0.1 g): exact up to round-off.
+  // humanoid.md §6.2 masses sum to 60.0000 kg (printed to 0.1 g): exact up to round-off.
   EXPECT_NEAR(model.tree().totalMass(), 60.0, 1e-12);
   core::TreeData d(model.tree());
   const Eigen::VectorXd q = model.tree().neutralConfiguration();
   core::forwardKinematics(model.tree(), d, q, Eigen::VectorXd::Zero(kNv));
   const Eigen::Vector3d com = core::centerOfMass(model.tree(), d);
-  // Spec V6 prints the CoM to 1e-5 m: half a unit of the last digit.
+  // humanoid.md V6 prints the CoM to 1e-5 m: half a unit of the last digit.
   EXPECT_NEAR(com.x(), 0.00217, 5e-6);
   EXPECT_NEAR(com.y(), 0.0, 1e-15);
   EXPECT_NEAR(com.z(), 0.01650, 5e-6);
-  // Composite inertia about the whole-body CoM: Σ I_G + m (|r|² 1 − r rᵀ); spec prints 4 digits.
+  // Composite inertia about the whole-body CoM: Σ I_G + m (|r|² 1 − r rᵀ); humanoid.md V6 prints 4 digits.
   Eigen::Matrix3d Ic = Eigen::Matrix3d::Zero();
   for (int k = 0; k < kBodyCount; ++k) {
     const auto& b = model.tree().body(k).inertia;
@@ -174,7 +174,7 @@ TEST(LegIk, RatesMatchCentralDifferencesAlongTheGait) {
         solve(s, IkLevel::velocity, qs, vs, as);
         return Eigen::VectorXd(vs.tail<kJoints>());
       };
-      // h = 1e-6 s (spec §8.3): truncation ~1e-12·|θ'''|, round-off ~1e-16/1e-6 = 1e-10; 1e-7 bound.
+      // h = 1e-6 s (humanoid.md §8.3): truncation ~1e-12·|θ'''|, round-off ~1e-16/1e-6 = 1e-10; 1e-7 bound.
       EXPECT_LT((centralDifference(angles, t, 1e-6) - v.tail<kJoints>()).cwiseAbs().maxCoeff(), 1e-7) << t;
       EXPECT_LT((centralDifference(rates, t, 1e-6) - a.tail<kJoints>()).cwiseAbs().maxCoeff(), 1e-7) << t;
     }
@@ -194,7 +194,7 @@ TEST(LegIk, ClosedFormDeterminantMatchesNumerical) {
     core::pointJacobian(model.tree(), d, leg.toes, d.p[static_cast<std::size_t>(leg.ankleGhost)], J);
     const double t54 = q[8], t76 = q[9], t109 = q[11];
     const double closed = -L1 * L2 * std::sin(t76) * std::cos(t54) * (L1 + L2 * std::cos(t76)) * std::cos(t109);
-    // 6×6 LU determinant of O(1) entries: round-off ~1e-15; 1e-12 as the spec states.
+    // 6×6 LU determinant of O(1) entries: round-off ~1e-15; 1e-12 as humanoid.md §8.3 states.
     EXPECT_NEAR(J.middleCols<6>(leg.v0).determinant(), closed, 1e-12);
   }
 }
@@ -204,7 +204,7 @@ TEST(LegIk, PlanarGaitAndThesisAnglesAtZero) {
     GaitDatum datum;
     double left[3], right[3];
   };
-  // §9.6 reference angles (rad, 6 decimals).
+  // humanoid.md §9.6 reference angles (rad, 6 decimals).
   const Expected cases[] = {{GaitDatum::A1, {-0.496435, 0.710955, -0.214520}, {-0.096449, 0.710955, -0.614506}},
                             {GaitDatum::A2, {-0.708762, 1.179562, -0.470800}, {-0.258510, 1.179562, -0.921052}}};
   const HumanoidModel model;
@@ -227,7 +227,7 @@ TEST(LegIk, PlanarGaitAndThesisAnglesAtZero) {
       if (t == 0.0) {
         for (int j = 0; j < 3; ++j) {
           const int idx[3] = {0, 2, 3};
-          EXPECT_NEAR(q[7 + idx[j]], c.left[j], 1e-6);  // the spec prints 6 decimals
+          EXPECT_NEAR(q[7 + idx[j]], c.left[j], 1e-6);  // humanoid.md §9.6 prints 6 decimals
           EXPECT_NEAR(q[14 + idx[j]], c.right[j], 1e-6);
         }
         if (c.datum == GaitDatum::A1) {

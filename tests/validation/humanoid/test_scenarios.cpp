@@ -243,7 +243,7 @@ TEST(HumanoidWalkScenario, TracksTheBalancedGaitWithTheZmpInsideTheSoleAndSmooth
     // under the inverse-dynamics torques is the inverse-dynamics ground wrench, so the two ZMPs agree
     // to the round-off of two 36 x 36 solves (1e-9 m).
     worstGap = std::max({worstGap, std::abs(zx[i] - idx[i]), std::abs(zy[i] - idy[i])});
-    EXPECT_LT(residual[i], 1e-8) << t[i];  // spec §11.6 item 4
+    EXPECT_LT(residual[i], 1e-8) << t[i];  // humanoid.md §11.6 item 4
   }
   EXPECT_LT(worstGap, 1e-9);
   std::printf("walk: smallest ZMP margin to the default sole's edge %.3e m at t = %.3f s; |plant - id| ZMP <= %.1e m\n",

@@ -110,9 +110,10 @@ TEST(HumanoidThesisMode, RightHipMaximumAtTheMinimumHipAngle) {
     const auto argmin = static_cast<std::size_t>(std::min_element(theta.begin(), theta.begin() + static_cast<long>(last) + 1) - theta.begin());
     std::printf("V27 %s: max tau(right.hip_pitch) %.3f N.m at %.3f s, min theta_32d %.4f rad at %.3f s\n", c.name,
                 tau[maxima[0]], r.t[maxima[0]], theta[argmin], r.t[argmin]);
-    // The spec's window (stated for the default gait, A1/world: 0.324 s vs 0.341 s, as the spec's
-    // prototype). It holds for A2/world and A1/pelvis too, but NOT for A2/pelvis (0.306 s vs 0.362 s,
-    // 0.056 s apart): that case is only required to peak before the angle minimum (reported).
+    // The window of humanoid.md V27 (stated for the default gait, A1/world: 0.324 s vs 0.341 s, in a
+    // reference prototype). It holds for A2/world and A1/pelvis too, but NOT for A2/pelvis
+    // (0.306 s vs 0.362 s, 0.056 s apart): that case is only required to peak before the angle minimum
+    // (reported).
     if (c.datum == GaitDatum::A2 && c.reference == SwingReference::pelvis)
       EXPECT_LT(r.t[maxima[0]], r.t[argmin]) << c.name;
     else

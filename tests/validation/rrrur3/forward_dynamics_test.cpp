@@ -1,5 +1,5 @@
-// Forward dynamics (spec §8) against inverse dynamics, statics and energy (V20–V26). Runs use
-// rtol = 1e-10 and atol = 1e-12 as §11 requires.
+// Forward dynamics (rrrur3.md §8) against inverse dynamics, statics and energy (V20–V26). Runs use
+// rtol = 1e-10 and atol = 1e-12 as rrrur3.md §11 requires.
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -244,7 +244,7 @@ TEST(Rrrur3ForwardDynamics, V23_FullPathWithJointFeedback) {
   ClosedLoopSystem system(model);
   system.setExternalLoad(thesisExternalLoad());
   PathFeedforward cache(model);
-  const double Kp = 20.0, Kd = 0.2;  // N·m/rad, N·m·s/rad (spec V23)
+  const double Kp = 20.0, Kd = 0.2;  // N·m/rad, N·m·s/rad (rrrur3.md V23)
   const TorqueLaw law = [&](double t, const JointVector& q, const JointVector& v) {
     Vector6d tau = cache.tau(t);
     const PathState& s = cache.state(t);

@@ -58,7 +58,7 @@ TEST(Rrrur3Scenarios, TrocarTrackingStaysWithinTheSpecBounds) {
   // Bounds: 1e-4 m and 1e-3 rad (measured about 2e-5 m and 2e-4 rad: the 1 ms torque hold).
   EXPECT_LT(r.maxAbs("id.tracking_error.position"), 1e-4);
   EXPECT_LT(r.maxAbs("id.tracking_error.orientation"), 1e-3);
-  EXPECT_LT(r.maxAbs("plant.constraint_residual"), 1e-8);  // spec V24 order
+  EXPECT_LT(r.maxAbs("plant.constraint_residual"), 1e-8);  // rrrur3.md V24 order
 }
 
 TEST(Rrrur3Scenarios, StaticHoldAgreesWithStatics) {

@@ -1,5 +1,6 @@
 // Thesis data: printed platform transform and its derivatives (2.2.9, 2.3.3 with E9, a_P terms),
-// App. A.1 chain-1 entries, Table 2.6.1, §3.4 placement and the §2.5 trajectory (V3, V4, V27–V29).
+// App. A.1 chain-1 entries, Table 2.6.1, rrrur3.md §3.4 placement and the thesis §2.5 trajectory (V3, V4,
+// V27–V29).
 #include <gtest/gtest.h>
 
 #include "mechsim/rrrur3/thesis_trajectory.hpp"
@@ -29,7 +30,7 @@ TEST(Rrrur3ThesisData, V3_PlatformTransformAndDerivativesMatchPrintedTerms) {
         cp * cf * (dp + df * ct) - sf * (dt * st * cp + sp * (dp * ct + df)),
         cp * sf * (-dp * ct - df) - sp * (cf * (dp + df * ct) - dt * st * sf), dt * ct * sf + df * st * cf,
         dp * st * sp - dt * ct * cp, dt * ct * sp + dp * st * cp, -dt * st;
-    Eigen::Matrix3d aP;  // §2.4, as printed
+    Eigen::Matrix3d aP;  // thesis §2.4, as printed
     aP(0, 0) = cp * cf * (-ddt * st - dt * dt * ct) + ct * cf * (-ddp * sp - dp * dp * cp) - sf * (ddp * cp - dp * dp * sp) +
                ct * cp * (-ddf * sf - df * df * cf) + sp * (df * df * sf - ddf * cf) + 2 * dt * dp * st * sp * cf +
                2 * dt * df * st * cp * sf + 2 * dp * df * ct * sp * sf - 2 * dp * df * cp * cf;
@@ -53,7 +54,7 @@ TEST(Rrrur3ThesisData, V3_PlatformTransformAndDerivativesMatchPrintedTerms) {
     accelerations << 0, 0, 0, ddf, ddt, ddp;
     const PlatformMotion m = motionFromTask(task, rates, accelerations);
     const Eigen::Matrix3d W = core::skew(m.omega);
-    // Closed-form trigonometric expressions of O(π²) size: round-off ~1e-14 (spec: 1e-12).
+    // Closed-form trigonometric expressions of O(π²) size: round-off ~1e-14 (rrrur3.md V3: 1e-12).
     EXPECT_LT((m.pose.R - tP).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_LT((W * m.pose.R - vP).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_LT(((core::skew(m.alpha) + W * W) * m.pose.R - aP).cwiseAbs().maxCoeff(), 1e-12);
@@ -129,7 +130,7 @@ TEST(Rrrur3ThesisData, V27_ParametersEqualTable261InSi) {
   EXPECT_DOUBLE_EQ(p.gravity, 9.81);
   const Vector6d fe = thesisExternalLoad();
   EXPECT_EQ(fe, (Vector6d() << 0, 0, 2, 0, 0, 0.5).finished());
-  // Inertias of §4.2 (table values printed to 5 digits).
+  // Inertias of rrrur3.md §4.2 (table values printed to 5 digits).
   const Model model(p);
   const double table[5][3] = {{8.6263e-6, 5.0250e-7, 8.6263e-6}, {1.4693e-4, 9.7625e-7, 1.4693e-4},
                               {1.7740e-4, 1.1787e-6, 1.7740e-4}, {5.2222e-5, 7.7750e-7, 5.2222e-5},
@@ -160,7 +161,7 @@ TEST(Rrrur3ThesisData, V28_ChainPlacementOfSection34) {
   const Eigen::Vector3d O4[3] = {{0, 195, 37.5}, {-168.875, -97.5, 37.5}, {168.875, -97.5, 37.5}};
   const Eigen::Vector3d r[3] = {{0, 57.735, 0}, {-49.99998, -28.8675, 0}, {49.99998, -28.8675, 0}};
   for (int i = 0; i < kChains; ++i) {
-    // The spec prints 3 decimals for O4 (168.875 for 195·cos 30° = 168.8749...) and 5 for r_i.
+    // rrrur3.md §3.4 prints 3 decimals for O4 (168.875 for 195·cos 30° = 168.8749...) and 5 for r_i.
     EXPECT_LT((model.chain[i].O4 * 1e3 - O4[i]).cwiseAbs().maxCoeff(), 1e-3) << i;
     EXPECT_LT((model.chain[i].r * 1e3 - r[i]).cwiseAbs().maxCoeff(), 1e-5) << i;
     // k14 = (0, 0, −1) in frame 17 for every chain.

@@ -1,4 +1,4 @@
-// The thesis path (§9) through IK, statics and inverse dynamics: reachability and continuity on the
+// The thesis path (rrrur3.md §9) through IK, statics and inverse dynamics: reachability and continuity on the
 // default branch, rate IK against differences, the structural identities, agreement of the three
 // dynamics formulations and the power balance (V8, V10, V11, V13).
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@
 namespace mechsim::rrrur3 {
 namespace {
 
-constexpr double kDt = 0.01;  // spec §11: the path is sampled at Δt ≤ 0.01 s
+constexpr double kDt = 0.01;  // rrrur3.md §11: the path is sampled at Δt ≤ 0.01 s
 constexpr int kSamples = 501;
 
 struct PathState {
@@ -70,7 +70,7 @@ TEST(Rrrur3ThesisPath, V8_RateIkEqualsDifferencesOfPositionIk) {
     const JointVector fd1 = (q(s.t + h) - q(s.t - h)) / (2.0 * h);
     const JointVector fd2 = (q(s.t + h) - 2.0 * s.q + q(s.t - h)) / (h * h);
     // Rates O(0.1 rad/s): truncation h²/6 |q'''| ~ 1e-10 of O(0.1); second difference round-off
-    // 1e-16/h² = 1e-8 on accelerations of O(0.1): 1e-7 relative to max(1, |q̈|). Spec: 1e-7, 1e-6.
+    // 1e-16/h² = 1e-8 on accelerations of O(0.1): 1e-7 relative to max(1, |q̈|). rrrur3.md V8: 1e-7, 1e-6.
     EXPECT_LT(mechsim::test::relativeError(s.qd, fd1), 1e-7) << s.t;
     EXPECT_LT(mechsim::test::relativeError(s.qdd, fd2), 1e-6) << s.t;
   }
@@ -106,7 +106,7 @@ TEST(Rrrur3ThesisPath, V13_FormulationsAgreeAlongThePath) {
     const MechanismLoads loads = computeLoads(model, s.q, s.qd, s.qdd, fe);
     const ReducedSolution reduced = solveReduced(loads);
     const MultiplierSolution multiplier = solveMultiplierForm(model, chains, s.q, s.qd, s.qdd, fe);
-    // Torques below 1 N·m on the path: 1e-10 N·m absolute (spec V13, V18).
+    // Torques below 1 N·m on the path: 1e-10 N·m absolute (rrrur3.md V13, V18).
     EXPECT_LT((full - reduced.tau).cwiseAbs().maxCoeff(), 1e-10) << s.t;
     EXPECT_LT((full - multiplier.tau).cwiseAbs().maxCoeff(), 1e-10) << s.t;
     const Vector6d rest = statics(model, solver, s.q, fe).tau;
@@ -117,7 +117,7 @@ TEST(Rrrur3ThesisPath, V13_FormulationsAgreeAlongThePath) {
     largestTorque = std::max(largestTorque, rest.cwiseAbs().maxCoeff());
     largestInertial = std::max(largestInertial, (full - rest).cwiseAbs().maxCoeff());
   }
-  // §12: inertial contributions along the path are small compared with the static torques.
+  // rrrur3.md §12: inertial contributions along the path are small compared with the static torques.
   EXPECT_LT(largestInertial, 0.1 * largestTorque);
 }
 

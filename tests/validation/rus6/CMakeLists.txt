@@ -8,5 +8,5 @@ if(TARGET mechsim AND TARGET mechsim_plugin_blocks AND TARGET mechsim_plugin_rus
   target_compile_definitions(rus6_scenario_tests PRIVATE MECHSIM_CLI="$<TARGET_FILE:mechsim>"
     RUS6_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 endif()
-# Spec test 22 closed loop: 2 × 10 s of 1 ms steps, in its own executable so ctest runs it alongside.
+# rus6.md §10 test 22 closed loop: 2 × 10 s of 1 ms steps, in its own executable so ctest runs it alongside.
 mechsim_add_gtest(NAME rus6_closed_loop_tests SOURCES closed_loop_test.cpp LINK mechsim::rus6_model)

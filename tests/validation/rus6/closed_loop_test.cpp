@@ -1,4 +1,4 @@
-// Spec §10 test 22, closed loop: task-space computed torque on the forward-dynamics DAE with a
+// rus6.md §10 test 22, closed loop: task-space computed torque on the forward-dynamics DAE with a
 // 1 ms sample-and-hold, K_p = 400 s⁻², K_d = 40 s⁻¹, the orientation error taken as the rotation
 // vector of Qd·Qᵀ, rtol 1e-8 (the default), both assembly modes, over the 10 s thesis trajectory.
 // The controller works on rotation matrices and angular velocities, so the Z-Y-Z singularity of
@@ -78,8 +78,8 @@ TEST(Rus6ClosedLoop, ComputedTorqueTracksTheThesisTrajectory) {
   const double horizon = mechsim::test::simulatedHorizon(10.0, 1.0);
   for (AssemblyMode mode : kModes) {
     const LoopResult r = runClosedLoop(model, mode, horizon);
-    // Spec bounds. The loop rejects the error each 1 ms hold leaves (O(h²·jerk) and the torque
-    // change along the step); measured 1.8e-6 m and 7.3e-6 rad in both modes.
+    // The bounds of rus6.md §10 test 22. The loop rejects the error each 1 ms hold leaves (O(h²·jerk) and the
+    // torque change along the step); measured 1.8e-6 m and 7.3e-6 rad in both modes.
     EXPECT_LE(r.position, 1e-5) << modeName(mode);
     EXPECT_LE(r.orientation, 1e-4) << modeName(mode);
     EXPECT_EQ(r.branchChanges, 0) << modeName(mode) << ": a crank changed its branch sigma_i";

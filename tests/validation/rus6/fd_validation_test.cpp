@@ -1,4 +1,4 @@
-// Forward dynamics integrated by IDA (spec §10 tests 19–22 and the forward-dynamics
+// Forward dynamics integrated by IDA (rus6.md §10 tests 19–22 and the forward-dynamics
 // tests): energy conservation, energy = work, constraint drift, holding torques at home, and the
 // inverse → forward round trip along the thesis trajectory.
 #include <gtest/gtest.h>
@@ -27,9 +27,9 @@ SimulationOptions tight(double rtol = 1e-10) {
 
 // Test 21: drift bounds, checked at every output point of tests 19, 20 and 22. The outputs are
 // interpolated (advanceTo with a horizon), since landing IDA on each one forces tiny last steps.
-// The bound on the GGL multiplier is 1e-7 m/s, not the spec's 1e-9: μ absorbs the BDF local error
-// in the constraint directions, μ ≈ LTE/h ≤ (rtol·|q| + atol)/h ≈ 2e-8 m/s at rtol 1e-10 and the
-// h ≈ 1.5 ms IDA takes, and the corrector converges it only to a fraction of its tolerance. The
+// The bound on the GGL multiplier is 1e-7 m/s, not the 1e-9 first planned in rus6.md §10 test 21: μ absorbs
+// the BDF local error in the constraint directions, μ ≈ LTE/h ≤ (rtol·|q| + atol)/h ≈ 2e-8 m/s at rtol 1e-10
+// and the h ≈ 1.5 ms IDA takes, and the corrector converges it only to a fraction of its tolerance. The
 // monitor reports μ* (GglDae::convergedDriftMultiplier), the multiplier of IDA's (q, q̇, v) without
 // the Newton error of the μ iterate; measured max |μ*| 3.9e-8 (free fall), the iterate 4.6e-7.
 void expectSmallDrift(const ForwardSimulation& sim) {

@@ -1,4 +1,4 @@
-// Spec §10 tests 11, 12, 13, 16 along the thesis trajectory: the 78×78 thesis system against the
+// rus6.md §10 tests 11, 12, 13, 16 along the thesis trajectory: the 78×78 thesis system against the
 // production path, the whole-robot momentum balance, the power balance (both U-moment axes) and
 // the plausibility of the torques.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Spec §10 tests 4, 5, 7, 9 along the thesis trajectory in both assembly modes: loop closure, the
+// rus6.md §10 tests 4, 5, 7, 9 along the thesis trajectory in both assembly modes: loop closure, the
 // branch, the S-joint angles and the rates/accelerations against central differences.
 #include <gtest/gtest.h>
 
@@ -45,7 +45,7 @@ TEST(Rus6IkValidation, BranchStaysOnTheModeTableAndModesMirrorTheRod) {
       EXPECT_EQ(branchSign(b.legs[i].k), sb[i]) << "t=" << t << " leg " << i + 1;
       EXPECT_LT(std::abs(a.legs[i].k.theta[2]), M_PI / 2);
       EXPECT_LT(std::abs(b.legs[i].k.theta[2]), M_PI / 2);
-      // θ8^B = θ8^A and θ7^B = −θ7^A (§5.3); round-off of atan2/asin only.
+      // θ8^B = θ8^A and θ7^B = −θ7^A (rus6.md §5.3); round-off of atan2/asin only.
       EXPECT_NEAR(a.legs[i].k.theta[2], b.legs[i].k.theta[2], 1e-12);
       EXPECT_NEAR(a.legs[i].k.theta[1], -b.legs[i].k.theta[1], 1e-12);
     }

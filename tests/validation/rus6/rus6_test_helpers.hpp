@@ -18,7 +18,7 @@ inline IkSolution solveTrajectory(const Model& model, double t, AssemblyMode mod
   return ik;
 }
 
-// Samples every `step` seconds over [0, duration], both ends included (§10: at least every 0.1 s).
+// Samples every `step` seconds over [0, duration], both ends included (rus6.md §10: at least every 0.1 s).
 inline std::vector<double> sampleTimes(double step = 0.1, double duration = 10.0) {
   std::vector<double> t;
   const int n = static_cast<int>(std::lround(duration / step));

@@ -1,7 +1,7 @@
 // scenarios/rus6_tracking.yaml run by the `mechsim` program: the computed-torque loop
 // tracks the thesis trajectory within 1e-4 m and 1e-3 rad over 10 s (the scenario's
 // tracking.pose_error outputs, checked against the recorded poses) and keeps the constraints; the
-// results are bit-identical on one and on two threads (§10 test 23).
+// results are bit-identical on one and on two threads (rus6.md §10 test 23).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -112,8 +112,8 @@ TEST(Rus6Scenario, TrackingStaysWithinTheSpecBounds) {
   }
   EXPECT_LT(gapPosition, 1e-12);
   EXPECT_LT(gapRotation, 1e-12);
-  // The bounds for the README demo, and those of spec §10 test 22 (measured 1.8e-6 m and
-  // 5.3e-6 rad with this Z-Y-Z PD; closed_loop_test.cpp runs the spec's rotation-vector PD).
+  // The bounds for the README demo, and those of rus6.md §10 test 22 (measured 1.8e-6 m and
+  // 5.3e-6 rad with this Z-Y-Z PD; closed_loop_test.cpp runs its rotation-vector PD).
   EXPECT_LT(position, 1e-4);
   EXPECT_LT(orientation, 1e-3);
   EXPECT_LT(position, 1e-5);
@@ -136,7 +136,7 @@ TEST(Rus6Scenario, TrackingStaysWithinTheSpecBounds) {
             << " rad\n";
   double residual = 0;
   for (double x : two("plant.constraint_residual")) residual = std::max(residual, x);
-  EXPECT_LT(residual, 1e-8);  // constraint drift over 10 000 steps at rtol 1e-8 (§10 test 21 scale)
+  EXPECT_LT(residual, 1e-8);  // constraint drift over 10 000 steps at rtol 1e-8 (rus6.md §10 test 21 scale)
 }
 
 TEST(Rus6Scenario, ResultsAreBitIdenticalOnOneAndTwoThreads) {

@@ -1,5 +1,6 @@
-// Spec §10 tests 1–3: the thesis trajectory against the Appendix B tables (B13), (B14) under the
-// truncation rule of §8, its end values, and the world twist of §5.1 against finite differences.
+// rus6.md §10 tests 1–3: the thesis trajectory against the Appendix B tables (B13), (B14) under the
+// truncation rule of rus6.md §8, its end values, and the world twist of rus6.md §5.1 against finite
+// differences.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -52,7 +53,7 @@ double lastDigitUnit(const std::string& printed) {
   return std::pow(10.0, exponent - decimals);
 }
 
-// The §8 rule: the tables truncate.
+// The rus6.md §8 rule: the tables truncate.
 bool matchesPrinted(double exact, const std::string& printed) {
   const double p = std::stod(printed);
   if (std::abs(p) < 1e-15) return std::abs(exact) < 1e-12;  // printed 0 or floating-point noise

@@ -1,5 +1,5 @@
 #pragma once
-// The master algorithm (ARCHITECTURE §3). At the start time: enterInitialization for every
+// The master algorithm (ARCHITECTURE.md §3). At the start time: enterInitialization for every
 // component, then the initialization exchange (each component leaves initialization just before its
 // outputs are first read) and a recorded row. Then for each communication step t -> t + h, island by
 // island (islands.hpp: the parts no connection joins):

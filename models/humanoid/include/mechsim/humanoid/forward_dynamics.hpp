@@ -1,5 +1,5 @@
 #pragma once
-// Forward dynamics of the humanoid (spec §11): the GGL DAE of HumanoidSystem integrated by the core
+// Forward dynamics of the humanoid (humanoid.md §11): the GGL DAE of HumanoidSystem integrated by the core
 // DaeIntegrator (IDA), with the stance foot welded and the support switched at every step boundary
 // t_k = k · contact.step_time: the integration stops exactly at t_k, the new stance foot is welded
 // where it is, the velocity is projected in the kinetic metric (a perfectly plastic impact of the
@@ -27,7 +27,7 @@ struct ForwardDynamicsOptions {
   double jacobianReuseCjChange = 0.25;  // fd.jacobian_reuse (core::DaeOptions; the plant's default is 0.9)
 };
 
-// What happened at a support exchange (spec §11.4 item 6).
+// What happened at a support exchange (humanoid.md §11.4 item 6).
 struct ImpactReport {
   double time = 0.0;
   Side stance = Side::left;          // the new stance foot

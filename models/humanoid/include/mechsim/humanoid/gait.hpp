@@ -1,5 +1,5 @@
 #pragma once
-// Walking-trajectory generator (spec §9): inverted-pendulum pelvis and cosine ankle trajectories
+// Walking-trajectory generator (humanoid.md §9): inverted-pendulum pelvis and cosine ankle trajectories
 // with analytic first and second derivatives.
 //   R0: the thesis formulas literally, T = 0.25 s, defined on [0, T] only.
 //   R1 (default): steps of T_s = 2T, alternating stance (right leg swings first), footholds l_s

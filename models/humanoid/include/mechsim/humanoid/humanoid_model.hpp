@@ -1,5 +1,5 @@
 #pragma once
-// HumanoidModel: the immutable 23-body, 28-DOF tree of spec §4–§5 built from HumanoidParameters.
+// HumanoidModel: the immutable 23-body, 28-DOF tree of humanoid.md §4–§5 built from HumanoidParameters.
 // q (29) = [pelvis quaternion w,x,y,z; pelvis position; θ_1 … θ_22], ν (28) = [ω_c; v_c; θ̇_1 … θ̇_22],
 // exactly the layout of core::KinematicTree with a free-flyer root, so core algorithms apply as is.
 #include <array>
@@ -31,7 +31,7 @@ class HumanoidModel {
   const HumanoidParameters& parameters() const noexcept { return parameters_; }
   const core::KinematicTree& tree() const noexcept { return tree_; }
   const LegBodies& leg(Side s) const { return legs_[static_cast<std::size_t>(s)]; }
-  // Joint names in ν order 6 … 27 (spec §5), e.g. "left.hip_pitch".
+  // Joint names in ν order 6 … 27 (humanoid.md §5), e.g. "left.hip_pitch".
   const std::vector<std::string>& jointNames() const noexcept { return jointNames_; }
 
   double thighLength() const { return parameters_.z65; }  // L1
@@ -52,7 +52,7 @@ class HumanoidModel {
   std::vector<std::string> jointNames_;
 };
 
-// Named points of a leg (spec §4.1) from tree data after forwardKinematics.
+// Named points of a leg (humanoid.md §4.1) from tree data after forwardKinematics.
 struct LegPoints {
   Eigen::Vector3d hip, knee, ankle, sole, toeCg;
 };

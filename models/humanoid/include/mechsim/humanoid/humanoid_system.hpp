@@ -1,5 +1,5 @@
 #pragma once
-// The humanoid as a constrained system for the GGL DAE (spec §11.1–11.3), one support phase at a
+// The humanoid as a constrained system for the GGL DAE (humanoid.md §11.1–11.3), one support phase at a
 // time: q (29, quaternion pelvis), ν (28), the stance-foot weld (6 rows, none in flight) and one row
 // per locked toe; inputs u = the 22 joint torques (a locked toe's input adds to its locking torque).
 //

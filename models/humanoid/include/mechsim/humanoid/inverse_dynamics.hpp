@@ -1,5 +1,5 @@
 #pragma once
-// Humanoid inverse dynamics (spec §10.3–10.5): NOC (or RNEA) in thesis mode (1 N vertical foot
+// Humanoid inverse dynamics (humanoid.md §10.3–10.5): NOC (or RNEA) in thesis mode (1 N vertical foot
 // force on each stance foot, base rows reported and ignored) or physical mode (the stance-foot
 // ground wrench solved from the base rows), with the centre of pressure (= ZMP for a flat foot)
 // and flags for when the weld would not hold in reality.

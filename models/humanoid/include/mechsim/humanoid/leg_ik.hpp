@@ -1,5 +1,5 @@
 #pragma once
-// Closed-form leg inverse kinematics (spec §8): hip universal joint centre, planar hip–knee–ankle,
+// Closed-form leg inverse kinematics (humanoid.md §8): hip universal joint centre, planar hip–knee–ankle,
 // spherical Y–X–Z ankle, for position, velocity and acceleration; knee branch θ_76 ≥ 0,
 // cos θ_54 ≥ 0, cos θ_109 ≥ 0. Rates and accelerations solve the 6×6 leg Jacobian at the ankle
 // centre (toe column dropped: the toe is locked). Errors name the leg and the reason.

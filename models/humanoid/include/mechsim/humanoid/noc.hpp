@@ -1,5 +1,5 @@
 #pragma once
-// Natural orthogonal complement dynamics exactly as the thesis sets it up (spec §10.2, thesis
+// Natural orthogonal complement dynamics exactly as the thesis sets it up (humanoid.md §10.2, thesis
 // §3.2, §4.1.4 with errata E11–E14): stacked CoM twists t = T ν (T is 138 × 28, built from the
 // column rule), Ṫ with the correct axis derivatives (or the thesis's [0; a × ṙ], E13, for V18),
 // M = blockdiag(I_Gk, m_k 1), W = blockdiag(Ω_k, 0), and

@@ -1,5 +1,5 @@
 #pragma once
-// The stance-foot weld (spec §10.4, §11.2): the toes body of the stance leg fixed to the ground,
+// The stance-foot weld (humanoid.md §10.4, §11.2): the toes body of the stance leg fixed to the ground,
 // referred to its sole point S. Kinematics shared by physical-mode inverse dynamics and the forward
 // DAE: the 6 × 28 Jacobian J_S (angular rows of the toes body, velocity of S on it), the velocity
 // product J̇_S ν, the position residual [vect(Q Q*ᵀ); S − S*] and its exact velocity Jacobian.

@@ -1,5 +1,5 @@
 #pragma once
-// Z-Y-Z at the interface (spec §7): the plugin integrates a quaternion and reports ZYZ. At θ ≈ 0 or
+// Z-Y-Z at the interface (humanoid.md §7): the plugin integrates a quaternion and reports ZYZ. At θ ≈ 0 or
 // θ ≈ π (|sin θ| < tol) φ and ψ are not separable: ψ = 0 and φ takes the whole rotation about z,
 // and the result says so, so that callers can warn naming the convention. There E (det E = −sin θ)
 // has no inverse either, so the ZYZ rates of an angular velocity are NaN.

@@ -1,5 +1,5 @@
 #pragma once
-// The loads every dynamics formulation of the mechanism needs (spec §6.1, §7.1), computed once per
+// The loads every dynamics formulation of the mechanism needs (rrrur3.md §6.1, §7.1), computed once per
 // state: frames of each chain, and for each body its d'Alembert wrench D = [m (a_G − g); I α + ω × I ω]
 // about its CoG in world coordinates (statics: a_G = ω = α = 0, so D = −weight exactly), and the
 // external platform load F_e in world coordinates at P.

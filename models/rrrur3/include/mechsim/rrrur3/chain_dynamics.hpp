@@ -1,5 +1,5 @@
 #pragma once
-// Each chain as an open serial chain carrying a share of the platform (spec §8.1), as a core
+// Each chain as an open serial chain carrying a share of the platform (rrrur3.md §8.1), as a core
 // KinematicTree: the three frame-17 copies coincide on the constraint manifold, so the shares add
 // up to the real platform and M(q) = blkdiag(M_1, M_2, M_3).
 //

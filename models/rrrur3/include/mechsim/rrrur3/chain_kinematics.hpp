@@ -1,6 +1,6 @@
 #pragma once
-// Forward kinematics of one chain (spec §3.3): every frame, the joint axes z_j and points o_j, the
-// Jacobian at the platform centre P (§5.3) and the rate recursion of §7.1.
+// Forward kinematics of one chain (rrrur3.md §3.3): every frame, the joint axes z_j and points o_j, the
+// Jacobian at the platform centre P (rrrur3.md §5.3) and the rate recursion of rrrur3.md §7.1.
 //
 // Joint j (0-based) = θ54, θ76, θ98, θ1110, θ1211, θ1413. The body moved by joint j is body 1, 2,
 // 3, the U cross, body 4 and the platform (frame 5, 7, 9, 11, 12, 17).
@@ -41,7 +41,7 @@ struct ChainMotion {
 
 ChainMotion chainMotion(const ChainFrames& frames, const Vector6d& qd, const Vector6d& qdd);
 
-// b_i = J̇_i q̇_i = [a_P; α] of the chain tip with q̈ = 0 (§5.4).
+// b_i = J̇_i q̇_i = [a_P; α] of the chain tip with q̈ = 0 (rrrur3.md §5.4).
 Vector6d chainBiasAcceleration(const ChainFrames& frames, const Vector6d& qd);
 
 }  // namespace mechsim::rrrur3

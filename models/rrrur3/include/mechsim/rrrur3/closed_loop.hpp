@@ -1,6 +1,6 @@
 #pragma once
-// Loop closure of the three chains at the platform (spec §8.2) and the multiplier form of inverse
-// dynamics (§7.2): [Sᵀ | Gᵀ] [τ; λ] = M q̈ + c − Q.
+// Loop closure of the three chains at the platform (rrrur3.md §8.2) and the multiplier form of inverse
+// dynamics (rrrur3.md §7.2): [Sᵀ | Gᵀ] [τ; λ] = M q̈ + c − Q.
 #include <Eigen/Core>
 
 #include "mechsim/rrrur3/chain_dynamics.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The errors of spec §5.5. Each names the chain (1..3), the failing quantity with its value and,
+// The errors of rrrur3.md §5.5. Each names the chain (1..3), the failing quantity with its value and,
 // where one was requested, the branch code; what() carries all of it as text.
 #include <string>
 

@@ -1,7 +1,7 @@
 #pragma once
-// Forward dynamics (spec §8): the 18 joint coordinates of the three open chains with platform
+// Forward dynamics (rrrur3.md §8): the 18 joint coordinates of the three open chains with platform
 // shares, closed by 12 loop constraints, as a core::ConstrainedSystem for the GGL index-2 DAE;
-// and Plant, which integrates it with core::DaeIntegrator from consistent initial values (§8.5).
+// and Plant, which integrates it with core::DaeIntegrator from consistent initial values (rrrur3.md §8.5).
 #include <memory>
 
 #include "mechsim/core/dae_integrator.hpp"
@@ -50,10 +50,10 @@ JointVector forwardAccelerations(const Model& model, const ClosedLoopSystem& sys
                                  const JointVector& qd, const Vector6d& tau, ClosureVector* lambda = nullptr);
 
 struct PlantOptions {
-  double relativeTolerance = 1e-8;   // §8.4
+  double relativeTolerance = 1e-8;   // rrrur3.md §8.4
   double positionTolerance = 1e-10;  // rad
-  // rad/s. 1e-8 (the spec's) made the light distal joints' rates fail IDA's error test about 3
-  // times per 1 ms held-torque step (chain 3 joint 6, 1/(rtol |v| + atol) ≈ 1e8): each torque jump
+  // rad/s. 1e-8 (first planned in rrrur3.md §8.4) made the light distal joints' rates fail IDA's error test
+  // about 3 times per 1 ms held-torque step (chain 3 joint 6, 1/(rtol |v| + atol) ≈ 1e8): each torque jump
   // is a kink of O(h Δv̇) in v. With 1e-6 the trocar platform stays within 6e-7 m of an rtol
   // 1e-10, atol 1e-8 reference run, the tracking error within 1.2e-6 m (README, "Forward-dynamics
   // speed"), at 10 instead of 17 IDA steps per communication step.
@@ -70,15 +70,15 @@ struct PlantOptions {
   // the index-2 Newton iteration cannot converge on μ.
   double initialStepSize = 1e-5;
   double maxStepSize = 0.0;  // 0: the communication step
-  // §8.4 as written re-initialises IDA consistently whenever τ changes (ZOH inputs jump at every
-  // step). A held input only changes the residual, so by default IDA continues through the jump
-  // (its error test handles it): on the trocar 1.6x faster, the platform within 4e-7 m.
+  // Re-initialising IDA consistently whenever τ changes (as first planned, rrrur3.md §8.4) restarts
+  // it at every step (ZOH inputs jump). A held input only changes the residual, so by default IDA continues
+  // through the jump (its error test handles it): on the trocar 1.6x faster, the platform within 4e-7 m.
   bool restartOnInputChange = false;
   double jacobianReuseCjChange = 0.25;  // core::DaeOptions::jacobianReuseCjChange (the plant uses 0.9)
 };
 
 // Integrates the DAE. step() restarts IDA from the current (q, v) with consistent values when τ
-// changed (§8.4) or after restore(); a restored state therefore continues bit-identically as long
+// changed (rrrur3.md §8.4) or after restore(); a restored state therefore continues bit-identically as long
 // as the run it is compared with also restarted there (requestRestart()).
 class Plant {
  public:

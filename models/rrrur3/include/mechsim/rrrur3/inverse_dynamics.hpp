@@ -1,6 +1,6 @@
 #pragma once
 // Inverse dynamics of the closed mechanism by the 78×78 Newton–Euler system with inertial terms
-// (spec §7); statics is the same code path with zero rates, so the two agree bit for bit at rest.
+// (rrrur3.md §7); statics is the same code path with zero rates, so the two agree bit for bit at rest.
 #include "mechsim/rrrur3/newton_euler.hpp"
 
 namespace mechsim::rrrur3 {

@@ -1,6 +1,6 @@
 #pragma once
-// Closed-form inverse kinematics per chain (spec §5.1), branch codes (§5.2), velocity and
-// acceleration IK by linear solves (§5.3, §5.4) and the singularity checks of §5.5.
+// Closed-form inverse kinematics per chain (rrrur3.md §5.1), branch codes (rrrur3.md §5.2), velocity and
+// acceleration IK by linear solves (rrrur3.md §5.3, §5.4) and the singularity checks of rrrur3.md §5.5.
 //
 // Joint vectors are chain-major: q = (q_1, q_2, q_3), q_i = (θ54, θ76, θ98, θ1110, θ1211, θ1413)_i.
 // Chains are 0-based in code; errors report them 1..3.
@@ -32,7 +32,7 @@ std::vector<ChainSolution> solveChainAll(const Model& model, int chain, const Pl
 // The solution with the given code; throws UnreachableReach (or the errors above).
 Vector6d solveChain(const Model& model, int chain, const PlatformPose& pose, int code);
 
-// The code read off a solution by the inequalities of §5.2.
+// The code read off a solution by the inequalities of rrrur3.md §5.2.
 int branchCode(const Vector6d& q);
 // sin θ98, cos θ1211, sin A: the factors of det J_i / (h87 h109 h1312).
 Eigen::Vector3d serialFactors(const Vector6d& q);
@@ -47,7 +47,7 @@ JointVector velocityIk(const Model& model, const JointVector& q, const Vector6d&
 JointVector accelerationIk(const Model& model, const JointVector& q, const JointVector& qd,
                            const Vector6d& platformAcceleration);
 
-// Tracking mode (§5.2): per chain, the solution nearest the previous one in wrapped max-norm;
+// Tracking mode (rrrur3.md §5.2): per chain, the solution nearest the previous one in wrapped max-norm;
 // throws BranchSwitch if its code differs from the previous code.
 class BranchTracker {
  public:

@@ -1,6 +1,6 @@
 #pragma once
 // The immutable model built from Parameters: per-chain placement and attachment frames, body
-// inertias (spec §4.2 defaults) and the gravity vector. Algorithms take a const Model&; scratch
+// inertias (rrrur3.md §4.2 defaults) and the gravity vector. Algorithms take a const Model&; scratch
 // space lives in their own Data structs.
 #include <Eigen/Core>
 #include <array>
@@ -18,7 +18,7 @@ struct ChainGeometry {
   Eigen::Vector3d O4;   // base joint point o54
   double h65, h87, h109, h1312, h1514;
   Eigen::Matrix3d R17in14;  // frame 17 in frame 14: Rz(β1615) Ry(β1716)
-  Eigen::Vector3d r;        // o1413 in frame 17 (§3.4)
+  Eigen::Vector3d r;        // o1413 in frame 17 (rrrur3.md §3.4)
   Eigen::Vector3d r57;      // body-1 statics lever to o76 in frame 5: (0, h65, 0) or the printed one
   std::array<core::RigidBodyInertia, kLinks> links;  // bodies 1..4 in frames 5, 7, 9, 12
 };

@@ -1,7 +1,7 @@
 #pragma once
-// The thesis's Newton–Euler formulation (Ch. 3) with the spec's corrections (§6.2, §6.3): one
+// The thesis's Newton–Euler formulation (Ch. 3) with the corrections of rrrur3.md §6.2, §6.3: one
 // 6-equation block per body in its own frame, 78 unknowns (6 actuator torques in thesis signs and
-// 72 reaction components), solved by dense LU. Statics is the same solve with zero rates (§7.2).
+// 72 reaction components), solved by dense LU. Statics is the same solve with zero rates (rrrur3.md §7.2).
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <string>
@@ -14,7 +14,7 @@ namespace mechsim::rrrur3 {
 inline constexpr int kNewtonEulerSize = 78;
 using NewtonEulerVector = Eigen::Matrix<double, kNewtonEulerSize, 1>;
 
-// Unknown layout of §6.3 (0-based).
+// Unknown layout of rrrur3.md §6.3 (0-based).
 namespace ne {
 inline int T12(int i) { return i; }
 inline int T23(int i) { return 3 + i; }
@@ -26,7 +26,7 @@ inline int F45(int i) { return 63 + 5 * i; }  // Fx Fy Fz Mx My (frame 14, about
 }  // namespace ne
 
 struct NewtonEulerSolution {
-  NewtonEulerVector x;  // the unknowns in the order of §6.3
+  NewtonEulerVector x;  // the unknowns in the order of rrrur3.md §6.3
   Vector6d tau;         // plugin convention: (τ76, τ98) per chain, τ76 = T12, τ98 = −T23 (E22)
   // Thesis-sign accessors (V19) and full 6-vectors of each reaction in its frame (free components 0).
   double T12(int chain) const { return x[ne::T12(chain)]; }

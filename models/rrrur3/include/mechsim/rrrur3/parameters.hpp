@@ -1,9 +1,9 @@
 #pragma once
-// Parameters of the 3-RRRUR mechanism as plain data, in SI units (spec §4). Defaults are Table
+// Parameters of the 3-RRRUR mechanism as plain data, in SI units (rrrur3.md §4). Defaults are Table
 // 2.6.1 of the thesis converted from mm/deg; every value can be overridden by name:
 //   "h65"          all three chains          "chain2.h65"   chain 2 only (chains are 1..3)
 //   "m5", "G5.y"   platform                   "g"            gravity magnitude (along −k0)
-//   "thesis_z57", "platform_cog_at_centre", "fe_world_fixed"  options (0 or 1, spec §4.2)
+//   "thesis_z57", "platform_cog_at_centre", "fe_world_fixed"  options (0 or 1, rrrur3.md §4.2)
 #include <Eigen/Core>
 #include <array>
 #include <string>
@@ -22,7 +22,7 @@ struct ChainParameters {
   std::array<double, kLinks> mass{};                                    // m1..m4
   std::array<Eigen::Vector3d, kLinks> cog{};  // G1 in frame 5, G2 in 7, G3 in 9, G4 in 12 (E25)
   Eigen::Vector3d r57 = Eigen::Vector3d::Zero();  // printed frame-7 origin in frame 5 (E17 option)
-  double linkRadius = 0.0;                        // default cylinder inertias (§4.2)
+  double linkRadius = 0.0;                        // default cylinder inertias (rrrur3.md §4.2)
 };
 
 struct Parameters {
@@ -34,9 +34,9 @@ struct Parameters {
   bool platformCogAtCentre = false;  // E24: G5 at the platform centre
   bool feWorldFixed = false;         // E30: F_e given in frame 0 instead of frame 17
 
-  // Table 2.6.1 in SI with the spec's [D] defaults.
+  // Table 2.6.1 in SI with the [D] defaults of rrrur3.md §4.2.
   static Parameters thesis();
-  // Named sets: "default" = thesis() (the spec's decisions); "thesis" = the thesis's own equations
+  // Named sets: "default" = thesis() (the decisions of rrrur3.md §4.2); "thesis" = the thesis's own equations
   // where they differ: the printed z57 lever (E17) and G5 at the platform centre (E24, eq. 3.2.5).
   static const std::vector<std::string>& setNames();
   static Parameters named(const std::string& set);

@@ -1,7 +1,7 @@
 #pragma once
 // Platform pose and motion from the task coordinates (x, y, z, φ, θ, ψ): R_P = Rz(φ) Ry(θ) Rz(ψ)
-// (spec §3.2; core's Z-Y-Z (α, β, γ) = (φ, θ, ψ)). Euler angles are only mapped forward, never
-// recovered from R (the thesis path crosses θ = 0, §8.6).
+// (rrrur3.md §3.2; core's Z-Y-Z (α, β, γ) = (φ, θ, ψ)). Euler angles are only mapped forward, never
+// recovered from R (the thesis path crosses θ = 0, rrrur3.md §8.6).
 #include <Eigen/Core>
 
 #include "mechsim/rrrur3/model.hpp"

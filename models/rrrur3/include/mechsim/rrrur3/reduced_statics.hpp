@@ -1,5 +1,5 @@
 #pragma once
-// The reduced formulation of spec §6.4, an independent solver for the same torques as the 78×78:
+// The reduced formulation of rrrur3.md §6.4, an independent solver for the same torques as the 78×78:
 // unknowns are the wrenches w_i of body 4i on the platform (18), equations are the zero passive
 // joint moments of each open chain (4 per chain) and the platform's equilibrium (6).
 #include <Eigen/Core>
@@ -10,7 +10,7 @@
 
 namespace mechsim::rrrur3 {
 
-inline constexpr double kParallelRcond = 1e-12;  // §5.5: reciprocal condition of the 18×18
+inline constexpr double kParallelRcond = 1e-12;  // rrrur3.md §5.5: reciprocal condition of the 18×18
 
 using ReducedMatrix = Eigen::Matrix<double, 18, 18>;
 

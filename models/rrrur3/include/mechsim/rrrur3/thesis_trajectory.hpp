@@ -1,5 +1,5 @@
 #pragma once
-// The thesis's example motion (spec §9, thesis §2.5, App. B): p_i = (70, 70, 140) mm →
+// The thesis's example motion (rrrur3.md §9, thesis §2.5, App. B): p_i = (70, 70, 140) mm →
 // p_f = (−70, −70, 250) mm and (ψ, θ, φ) = (15°, 25°, 0°) → (25°, −15°, 0°) over t_f = 5 s, each
 // coordinate on the 10-15-6 quintic, held with zero rates outside [0, t_f]. Task order is core's
 // (x, y, z, α, β, γ) = (x, y, z, φ, θ, ψ).

@@ -1,5 +1,5 @@
 #pragma once
-// Forward dynamics of the rus6 robot as a core::ConstrainedSystem (spec §7): the cut-open tree
+// Forward dynamics of the rus6 robot as a core::ConstrainedSystem (rus6.md §7): the cut-open tree
 // (six legs in joint coordinates) plus the free platform, closed by the 18 S-joint constraints,
 // for core::GglDae (stabilized index-2 form) and core::DaeIntegrator.
 //
@@ -26,7 +26,7 @@ class ForwardDynamicsSystem : public core::ConstrainedSystem {
   static constexpr int kQuaternion = 21;
   static constexpr double kNormStabilization = 100.0;  // 1/s
 
-  // Throws InvalidInputError with the §7.6 refusal unless every inertia is physical.
+  // Throws InvalidInputError with the rus6.md §7.6 refusal unless every inertia is physical.
   ForwardDynamicsSystem(const Model& model, ToolLoad load);
 
   int positionSize() const override { return kPositions; }
@@ -38,7 +38,7 @@ class ForwardDynamicsSystem : public core::ConstrainedSystem {
   void constraintJacobians(core::ConstVectorRef q, Eigen::MatrixXd& phiQ, Eigen::MatrixXd& J) const override;
   void motionResidual(double t, core::ConstVectorRef q, core::ConstVectorRef v, core::ConstVectorRef vdot,
                       core::ConstVectorRef u, core::VectorRef r) const override;
-  // Analytic: γ_i = Qp (ω_b × (ω_b × s_i)) − c_i (§7.5).
+  // Analytic: γ_i = Qp (ω_b × (ω_b × s_i)) − c_i (rus6.md §7.5).
   void jacobianRateTimesVelocity(core::ConstVectorRef q, core::ConstVectorRef v, core::VectorRef jdotV) const override;
   double energy(core::ConstVectorRef q, core::ConstVectorRef v) const override;
 

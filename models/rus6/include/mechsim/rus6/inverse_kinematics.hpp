@@ -1,8 +1,8 @@
 #pragma once
-// Closed-form inverse kinematics of the 6-RUS robot (spec §5): for every leg θ5 from the reach
+// Closed-form inverse kinematics of the 6-RUS robot (rus6.md §5): for every leg θ5 from the reach
 // condition on the chosen branch σ_i, θ7, θ8 from the rod direction, rates and accelerations from
 // the leg Jacobian in closed form, and the S-joint angles θ10, θ11, θ12 for reporting.
-// Errors name every failing leg and the reason (§5.8).
+// Errors name every failing leg and the reason (rus6.md §5.8).
 #include <array>
 #include <string>
 #include <vector>
@@ -13,7 +13,7 @@
 
 namespace mechsim::rus6 {
 
-// σ_i ∈ {+1, −1} per leg (§5.3).
+// σ_i ∈ {+1, −1} per leg (rus6.md §5.3).
 using Branch = std::array<int, kLegs>;
 enum class AssemblyMode { A, B };
 Branch assemblyBranch(AssemblyMode mode);
@@ -69,7 +69,7 @@ class SingularLegsError : public core::SingularityError, public LegFailures {
 void solveLegPosition(const Model& model, int i, const Eigen::Vector3d& S, int sigma, LegSolution& leg);
 void solveLegVelocity(const Model& model, int i, const Eigen::Vector3d& Sdot, LegSolution& leg);
 void solveLegAcceleration(const Model& model, int i, const Eigen::Vector3d& Sddot, LegSolution& leg);
-// S-joint angles (and rates, accelerations up to `level`) from the rod and platform frames (§5.6).
+// S-joint angles (and rates, accelerations up to `level`) from the rod and platform frames (rus6.md §5.6).
 void solveSJoint(const Model& model, int i, const PlatformMotion& platform, IkLevel level, LegSolution& leg);
 
 // Whole robot up to `level`. Throws UnreachableLegsError if any leg is out of reach, else

@@ -1,6 +1,6 @@
 #pragma once
 // Forward kinematics of one R-U-S leg from its joint coordinates θ = (θ5, θ7, θ8) and their rates
-// (§3.2, §5.4, §5.5, §5.7): frames, joint centres, the leg Jacobian J (Ṡ = J θ̇), body angular
+// (rus6.md §3.2, §5.4, §5.5, §5.7): frames, joint centres, the leg Jacobian J (Ṡ = J θ̇), body angular
 // velocities and accelerations. IK fills the same structure after solving for θ; the
 // forward-dynamics residual fills it from the DAE state.
 #include <Eigen/Core>

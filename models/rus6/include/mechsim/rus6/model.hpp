@@ -13,10 +13,10 @@ namespace mechsim::rus6 {
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 struct LegConstants {
-  Eigen::Vector3d A;    // R centre, world (§3.3)
+  Eigen::Vector3d A;    // R centre, world (rus6.md §3.3)
   Eigen::Matrix3d Q4;   // motor frame, Rz(δ2 + δ4)
   Eigen::Vector3d x4;   // R axis, world (= Q4 e1)
-  Eigen::Vector3d s;    // S centre, platform frame (§3.3)
+  Eigen::Vector3d s;    // S centre, platform frame (rus6.md §3.3)
   Eigen::Matrix3d Rz13; // Rz(δ13): frame 13 relative to the platform
   double d6, d9;
 };

@@ -1,7 +1,7 @@
 #pragma once
-// rus6 parameters as data (spec §4): the primary geometry per leg, mass properties, loads and the
-// singularity thresholds, with the two named sets `thesis` (verbatim, §3.12) and `default`
-// (physical link and platform inertias, §4.6), each overridable one value at a time by name.
+// rus6 parameters as data (rus6.md §4): the primary geometry per leg, mass properties, loads and the
+// singularity thresholds, with the two named sets `thesis` (verbatim, thesis §3.12) and `default`
+// (physical link and platform inertias, rus6.md §4.6), each overridable one value at a time by name.
 #include <Eigen/Core>
 #include <array>
 #include <string>
@@ -15,12 +15,12 @@ inline constexpr int kLegs = 6;
 struct LegGeometry {
   double d3 = 0, d6 = 0, d9 = 0, d14 = 0;       // base radius, crank, rod, platform radius (m)
   double delta2 = 0, delta4 = 0, delta13 = 0;   // rad
-  // Dependent moment arms (§4.2, §4.5): l_a = d_G2, l_b = d6 − d_G2, l_c = d_G3, l_d = d9 − d_G3,
+  // Dependent moment arms (rus6.md §4.2, §4.5): l_a = d_G2, l_b = d6 − d_G2, l_c = d_G3, l_d = d9 − d_G3,
   // l_e = d14. Kept as data because the thesis lists them; validate() rejects inconsistent values.
   double la = 0, lb = 0, lc = 0, ld = 0, le = 0;
 };
 
-// Thresholds of §5.8.
+// Thresholds of rus6.md §5.8.
 struct Thresholds {
   double epsK = 1e-12;   // reach, relative
   double epsD = 1e-8;    // crank dead-centre, |D| / (d6 d9)
@@ -45,7 +45,7 @@ struct Parameters {
   Thresholds eps;
 };
 
-// The named sets (§4.6); throws InvalidInputError naming the known sets for any other name.
+// The named sets (rus6.md §4.6); throws InvalidInputError naming the known sets for any other name.
 Parameters parameterSet(const std::string& name);
 const std::vector<std::string>& parameterSetNames();
 
@@ -60,11 +60,11 @@ void setParameter(Parameters& p, const std::string& name, double value);
 std::vector<std::string> parameterNames();
 double getParameter(const Parameters& p, const std::string& name);
 
-// §4.5: dependent values within 1e-12 m, positive lengths and masses, symmetric inertias, g ≥ 0.
+// rus6.md §4.5: dependent values within 1e-12 m, positive lengths and masses, symmetric inertias, g ≥ 0.
 // Throws InvalidInputError naming the parameter (and leg) and the reason.
 void validate(const Parameters& p);
 
-// §7.6: forward dynamics needs physical inertias. Throws InvalidInputError with the refusal message.
+// rus6.md §7.6: forward dynamics needs physical inertias. Throws InvalidInputError with the refusal message.
 void requirePhysicalInertias(const Parameters& p);
 
 }  // namespace mechsim::rus6

@@ -1,6 +1,6 @@
 #pragma once
 // The platform's motion in world components: pose (R_p, Qp), twist (V_p, ω_p) and its rate
-// (A_p, α_p), from the task coordinates (x, y, z, ψ, θ, φ) with Z-Y-Z angles (§5.1).
+// (A_p, α_p), from the task coordinates (x, y, z, ψ, θ, φ) with Z-Y-Z angles (rus6.md §5.1).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 

@@ -1,13 +1,13 @@
 #pragma once
 // Results of the rus6 inverse dynamics: actuator torques t^i and the joint reactions of every leg,
-// in world components with the thesis's sign conventions (§6), and their thesis-local components.
+// in world components with the thesis's sign conventions (rus6.md §6), and their thesis-local components.
 #include <array>
 
 #include "mechsim/rus6/leg_kinematics.hpp"
 
 namespace mechsim::rus6 {
 
-// Axis of the U-joint reaction moment (§6.1, erratum U1).
+// Axis of the U-joint reaction moment (rus6.md §6.1, erratum U1).
 enum class UMomentAxis {
   correct,  // y_7, perpendicular to both U axes (default; an ideal Hooke joint)
   thesis,   // y_8, the rod axis, as (3.17), (3.23) write it (78×78 formulation only)

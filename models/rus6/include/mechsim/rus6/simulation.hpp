@@ -1,8 +1,8 @@
 #pragma once
 // ForwardSimulation: integrates the rus6 forward-dynamics DAE with core::GglDae and
-// core::DaeIntegrator (SUNDIALS IDA), from consistent initial values built from IK (§7.5), with the
+// core::DaeIntegrator (SUNDIALS IDA), from consistent initial values built from IK (rus6.md §7.5), with the
 // input work W(t) = ∫ (Σ t^i θ̇5^i + F_t · v_t + M_t · ω_p) dt carried as one extra differential
-// component so that E(t) − E(0) = W(t) can be monitored (§7.7).
+// component so that E(t) − E(0) = W(t) can be monitored (rus6.md §7.7).
 #include <functional>
 #include <memory>
 
@@ -17,7 +17,7 @@ namespace mechsim::rus6 {
 using TorqueFunction = std::function<Vector6d(double t, core::ConstVectorRef q, core::ConstVectorRef v)>;
 
 struct SimulationOptions {
-  double relativeTolerance = 1e-8;   // §7.4
+  double relativeTolerance = 1e-8;   // rus6.md §7.4
   double positionTolerance = 1e-10;  // absolute, on q (and W)
   double velocityTolerance = 1e-8;   // absolute, on v
   // Absolute tolerances of the multipliers (outside the error test, inside IDA's Newton test).
@@ -51,7 +51,7 @@ class ForwardSimulation {
   static constexpr int kWork = kDaeSize;  // index of W in y
   static constexpr int kSize = kDaeSize + 1;
 
-  // Throws InvalidInputError (§7.6) for non-physical inertias.
+  // Throws InvalidInputError (rus6.md §7.6) for non-physical inertias.
   ForwardSimulation(const Model& model, ToolLoad load, TorqueFunction torque, SimulationOptions options = {});
   ~ForwardSimulation();
 

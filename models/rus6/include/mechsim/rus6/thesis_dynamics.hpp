@@ -1,6 +1,6 @@
 #pragma once
-// The thesis's inverse dynamics (§3, spec §6.1–6.2): per-body Newton–Euler equations of crank, rod
-// and platform in their local frames, assembled into one 78×78 linear system whose unknowns are the
+// The thesis's inverse dynamics (thesis Ch. 3; rus6.md §6.1–6.2): per-body Newton–Euler equations of crank,
+// rod and platform in their local frames, assembled into one 78×78 linear system whose unknowns are the
 // six torques and every joint reaction. The cross-check for the production path; it also offers
 // the thesis's U-joint moment axis (erratum U1).
 #include <Eigen/Core>

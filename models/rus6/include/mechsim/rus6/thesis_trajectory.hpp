@@ -1,5 +1,5 @@
 #pragma once
-// The thesis's test motion (§2.2.3, App. B; spec §4.4): a straight 10-15-6 quintic from
+// The thesis's test motion (thesis §2.2.3, App. B; rus6.md §4.4): a straight 10-15-6 quintic from
 // p_i = (0, 0, 0.3) m, β_i = 0 to p_f = (0.07, 0.15, 0.25) m, β_f = (15°, 30°, 5°) (exact degrees,
 // erratum T10) in t_f = 10 s, with Z-Y-Z angle rates interpolated.
 #include "mechsim/core/pose_trajectory.hpp"

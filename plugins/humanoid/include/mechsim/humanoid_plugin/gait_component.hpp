@@ -1,5 +1,5 @@
 #pragma once
-// trajectory.gait: the walking-trajectory generator of spec §9 as a component. Outputs the pelvis
+// trajectory.gait: the walking-trajectory generator of humanoid.md §9 as a component. Outputs the pelvis
 // (point c) and both ankle centres as frames (pose, twist, acceleration; analytic derivatives), the
 // stance flags and the step index at the component's time. Options: gait.mode R1/R0, gait.datum
 // A1/A2, gait.swing_x_reference, and gait.balanced (lateral sway whose pivot is searched at
@@ -15,7 +15,8 @@ class GaitComponent final : public HumanoidComponent {
  public:
   static constexpr const char* kKind = "trajectory.gait";
   static constexpr const char* kDescription =
-      "humanoid walking trajectory (spec 9): IPM pelvis and cosine ankles, R1/R0, A1/A2, optional balanced sway";
+      "humanoid walking trajectory (humanoid.md §9): IPM pelvis and cosine ankles, R1/R0, A1/A2, "
+      "optional balanced sway";
   GaitComponent();
 
  private:

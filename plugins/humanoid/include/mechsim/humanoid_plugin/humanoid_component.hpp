@@ -1,6 +1,6 @@
 #pragma once
 // HumanoidComponent: what every humanoid component shares: the model parameters (a named parameter
-// set plus the scalar keys of spec §6.6 as Float64 parameters) and the variable groups of a moving
+// set plus the scalar keys of humanoid.md §6.6 as Float64 parameters) and the variable groups of a moving
 // frame (pose, twist, acceleration), so that gait, IK, inverse dynamics and plant name them alike.
 #include <array>
 #include <string>
@@ -11,7 +11,7 @@
 
 namespace mechsim::humanoid_plugin {
 
-// The parameter sets of spec §6.5, in the order of MechanismDescription::parameterSets.
+// The parameter sets of humanoid.md §6.5, in the order of MechanismDescription::parameterSets.
 const std::vector<std::string>& parameterSetNames();
 humanoid::HumanoidParameters parameterSet(int index);
 

@@ -1,5 +1,5 @@
 #pragma once
-// humanoid.ik: closed-form whole-body IK (spec §8) as a component. Inputs: the pelvis frame (point
+// humanoid.ik: closed-form whole-body IK (humanoid.md §8) as a component. Inputs: the pelvis frame (point
 // c), both foot frames (toes orientation and the ik.foot_point: ankle centre A by default) and the
 // 8 upper-body joints `<joint>.in` (+ .dot, .ddot), passed through. Outputs (feedthrough): the 22
 // joints with rates and accelerations, and the named leg points H, K, A, S, p.
@@ -15,7 +15,7 @@ class IkComponent final : public HumanoidComponent {
  public:
   static constexpr const char* kKind = "humanoid.ik";
   static constexpr const char* kDescription =
-      "humanoid closed-form leg IK (spec 8): pelvis and foot frames -> 22 joint angles, rates, accelerations";
+      "humanoid closed-form leg IK (humanoid.md §8): pelvis and foot frames -> 22 joint angles, rates, accelerations";
   IkComponent();
 
  private:

@@ -1,5 +1,5 @@
 #pragma once
-// humanoid.inverse_dynamics: spec §10 as a component. Inputs: the pelvis frame, the 22 joints with
+// humanoid.inverse_dynamics: humanoid.md §10 as a component. Inputs: the pelvis frame, the 22 joints with
 // rates and accelerations, the stance flags. Outputs (feedthrough): the 22 joint torques of the
 // selected mode (id.mode) and method (id.method: NOC or RNEA), the base residual, and — always from
 // physical mode, so that thesis-mode runs report where their ZMP goes — the ground wrench of each
@@ -18,7 +18,7 @@ class InverseDynamicsComponent final : public HumanoidComponent {
  public:
   static constexpr const char* kKind = "humanoid.inverse_dynamics";
   static constexpr const char* kDescription =
-      "humanoid inverse dynamics (spec 10): joint states -> 22 joint torques, ground wrench, ZMP, weld flags";
+      "humanoid inverse dynamics (humanoid.md §10): joint states -> 22 joint torques, ground wrench, ZMP, weld flags";
   InverseDynamicsComponent();
 
  private:

@@ -1,5 +1,5 @@
 #pragma once
-// The 22 joints of spec §5 (ν 6 … 27) as three variable groups: angles `<joint>` (port `joints`),
+// The 22 joints of humanoid.md §5 (ν 6 … 27) as three variable groups: angles `<joint>` (port `joints`),
 // rates `<joint>.dot` (`joint_rates`) and accelerations `<joint>.ddot` (`joint_accelerations`).
 #include <array>
 #include <string>

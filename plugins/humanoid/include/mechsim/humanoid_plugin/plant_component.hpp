@@ -1,13 +1,13 @@
 #pragma once
-// humanoid.plant: forward dynamics (spec §11) as a component. Input: the 22 joint torques `<joint>.tau`
-// (held over each step). The initial state (q, ν at t0) comes from the `init.*` inputs, read once at
-// exitInitialization (connect them to the gait and the IK; the outputs declare a dependence on them
+// humanoid.plant: forward dynamics (humanoid.md §11) as a component. Input: the 22 joint torques
+// `<joint>.tau` (held over each step). The initial state (q, ν at t0) comes from the `init.*` inputs, read
+// once at exitInitialization (connect them to the gait and the IK; the outputs declare a dependence on them
 // so that the master sets them first) and projected onto the constraints (init.*_projection say by
 // how much). Each doStep re-initialises IDA from consistent values under the new torques and
 // integrates to t + h, switching the support at the step boundaries.
 // Outputs of the state: pelvis frame, ZYZ angles and rates, joints and rates, stance flags,
 // constraint residual, |quat| − 1, energy, last impact velocity. At the ZYZ singularity
-// (|sin θ_c| < zyz.singular_tol, spec §7; the thesis's upright pelvis) ψ = 0, the ZYZ rates are NaN
+// (|sin θ_c| < zyz.singular_tol, humanoid.md §7; the thesis's upright pelvis) ψ = 0, the ZYZ rates are NaN
 // and the status is a warning naming the pelvis: at exitInitialization, and at each step that
 // enters the singularity (not again while the pelvis stays there). Outputs of the state and the torques (feedthrough: the
 // weld force is algebraic): the stance ground wrench about S, the ZMP (zmp.defined = 0 without a
@@ -26,7 +26,8 @@ class PlantComponent final : public HumanoidComponent {
  public:
   static constexpr const char* kKind = "humanoid.plant";
   static constexpr const char* kDescription =
-      "humanoid forward dynamics (spec 11): joint torques -> joint and pelvis states, ground wrench, ZMP, monitors";
+      "humanoid forward dynamics (humanoid.md §11): joint torques -> joint and pelvis states, ground wrench, "
+      "ZMP, monitors";
   PlantComponent();
 
  private:
@@ -37,7 +38,7 @@ class PlantComponent final : public HumanoidComponent {
   void restoreInternalState(const std::vector<double>& values) override;
   void evaluateOutputs() override;  // the weld wrench, ZMP and flags under the current torques
   void updateStateOutputs();  // after each change of the state
-  std::string zyzSingularWarning() const;  // the pelvis at the ZYZ singularity (spec §7)
+  std::string zyzSingularWarning() const;  // the pelvis at the ZYZ singularity (humanoid.md §7)
   Eigen::VectorXd torques() const;
 
   double rtol_ = 1e-8, atol_ = 1e-10, contactMode_ = 0, stepTime_ = 0.5, firstStance_ = 0;

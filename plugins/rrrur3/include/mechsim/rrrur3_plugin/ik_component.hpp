@@ -1,6 +1,6 @@
 #pragma once
 // rrrur3.ik: platform pose/velocity/acceleration (Z-Y-Z) → all 18 joint positions, velocities and
-// accelerations on the chosen branch codes (closed form, spec §5). Stateless, direct feedthrough.
+// accelerations on the chosen branch codes (closed form, rrrur3.md §5). Stateless, direct feedthrough.
 #include "mechsim/rrrur3_plugin/rrrur3_component.hpp"
 
 namespace mechsim::rrrur3_plugin {

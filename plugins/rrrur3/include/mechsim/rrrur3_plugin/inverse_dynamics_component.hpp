@@ -5,7 +5,7 @@
 // Optional task-space PD (computed torque): with gains kp, kd > 0 and the measured platform state
 // connected (plant outputs position, orientation (quaternion w,x,y,z), velocity, angular_velocity),
 // the commanded platform acceleration is A_d + kd (V_d − V) + kp e, with e = (p_d − p, rotation
-// vector of R_d Rᵀ) — no Euler angles are recovered from the measured R (spec §8.6). Without gains
+// vector of R_d Rᵀ) — no Euler angles are recovered from the measured R (rrrur3.md §8.6). Without gains
 // the torque is the feedforward ID (statics when the desired rates are zero).
 #include "mechsim/rrrur3/inverse_dynamics.hpp"
 #include "mechsim/rrrur3_plugin/rrrur3_component.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // The Mechanism contract for rrrur3: description, parameter sets (default, thesis), IK with branch
-// codes, FK (task angles Z-Y-Z: refused near θ = 0, where only R is defined, spec §8.6), the 78×78
+// codes, FK (task angles Z-Y-Z: refused near θ = 0, where only R is defined, rrrur3.md §8.6), the 78×78
 // inverse dynamics with all 72 reactions, instantaneous forward dynamics, energy, the GGL DAE and
 // sample task points (the thesis path, then unreachable poses that IK must refuse).
 //

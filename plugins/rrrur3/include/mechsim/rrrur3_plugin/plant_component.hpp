@@ -1,9 +1,9 @@
 #pragma once
-// rrrur3.plant: the forward-dynamics DAE (GGL index 2, IDA) of spec §8 driven by the six actuator
+// rrrur3.plant: the forward-dynamics DAE (GGL index 2, IDA) of rrrur3.md §8 driven by the six actuator
 // torques (held over each step) and the external load. It starts at rest (or at initial.* rates) at
 // the pose initial.* on the branch codes, assembled by IK. Outputs depend on the state only:
-// platform position, orientation (unit quaternion w, x, y, z: Euler angles are never recovered, §8.6),
-// velocity and angular velocity (world), the 18 joint positions and velocities, the constraint
+// platform position, orientation (unit quaternion w, x, y, z: Euler angles are never recovered, rrrur3.md
+// §8.6), velocity and angular velocity (world), the 18 joint positions and velocities, the constraint
 // residual max(|Φ|, |G v|) and the total energy.
 #include <memory>
 
