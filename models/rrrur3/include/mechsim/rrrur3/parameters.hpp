@@ -2,7 +2,7 @@
 // Parameters of the 3-RRRUR mechanism as plain data, in SI units (rrrur3.md §4). Defaults are Table
 // 2.6.1 of the thesis converted from mm/deg; every value can be overridden by name:
 //   "h65"          all three chains          "chain2.h65"   chain 2 only (chains are 1..3)
-//   "m5", "G5.y"   platform                   "g"            gravity magnitude (along −k0)
+//   "m5", "yG5"    platform                   "g"            gravity magnitude (along −k0)
 //   "thesis_z57", "platform_cog_at_centre", "fe_world_fixed"  options (0 or 1, rrrur3.md §4.2)
 #include <Eigen/Core>
 #include <array>

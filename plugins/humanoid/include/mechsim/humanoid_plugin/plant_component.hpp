@@ -3,8 +3,9 @@
 // `<joint>.tau` (held over each step). The initial state (q, ν at t0) comes from the `init.*` inputs, read
 // once at exitInitialization (connect them to the gait and the IK; the outputs declare a dependence on them
 // so that the master sets them first) and projected onto the constraints (init.*_projection say by
-// how much). Each doStep re-initialises IDA from consistent values under the new torques and
-// integrates to t + h, switching the support at the step boundaries.
+// how much). Each doStep continues IDA across the change of the held torques (core
+// DaeIntegrator::continueAcrossJump) and integrates to t + h, switching the support (and restarting
+// IDA consistently) at the step boundaries.
 // Outputs of the state: pelvis frame, ZYZ angles and rates, joints and rates, stance flags,
 // constraint residual, |quat| − 1, energy, last impact velocity. At the ZYZ singularity
 // (|sin θ_c| < zyz.singular_tol, humanoid.md §7; the thesis's upright pelvis) ψ = 0, the ZYZ rates are NaN
