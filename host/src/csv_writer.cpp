@@ -1,6 +1,7 @@
 #include "mechsim/host/csv_writer.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 
 #include "mechsim/host/error.hpp"
@@ -10,6 +11,7 @@ namespace mechsim::host {
 CsvWriter::CsvWriter(const std::filesystem::path& file) : path_(file), file_(std::fopen(file.c_str(), "w")) {
   if (file_ == nullptr)
     throw HostError("results file '" + file.string() + "' cannot be created: " + std::strerror(errno));
+  std::setvbuf(file_, nullptr, _IONBF, 0);  // every row goes out in one write, whatever its width
 }
 
 CsvWriter::~CsvWriter() { std::fclose(file_); }
@@ -30,9 +32,18 @@ void CsvWriter::begin(const std::vector<std::string>& labels) {
 }
 
 void CsvWriter::row(double time, const std::vector<double>& values) {
-  std::fprintf(file_, "%.17g", time);
-  for (double v : values) std::fprintf(file_, ",%.17g", v);
-  std::fputc('\n', file_);
+  // printf's %.17g (std::to_chars promises the same text), several times faster.
+  constexpr std::size_t kMaxNumber = 32;  // "-1.2345678901234567e-308" and a comma
+  line_.resize((values.size() + 1) * kMaxNumber + 1);
+  char* out = line_.data();
+  char* const end = line_.data() + line_.size();
+  out = std::to_chars(out, end, time, std::chars_format::general, 17).ptr;
+  for (double v : values) {
+    *out++ = ',';
+    out = std::to_chars(out, end, v, std::chars_format::general, 17).ptr;
+  }
+  *out++ = '\n';
+  std::fwrite(line_.data(), 1, static_cast<std::size_t>(out - line_.data()), file_);
   check();
 }
 

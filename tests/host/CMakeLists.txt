@@ -4,7 +4,7 @@ set(MECHSIM_HOST_FIXTURE_DIR ${CMAKE_BINARY_DIR}/tests/host/plugins CACHE INTERN
 set(MECHSIM_HOST_BROKEN_DIR ${CMAKE_BINARY_DIR}/tests/host/broken-plugins CACHE INTERNAL "broken plugin folder")
 add_subdirectory(fixtures)
 
-set(sources plugin_loader_test.cpp scenario_errors_test.cpp scenario_parameters_test.cpp master_test.cpp
+set(sources plugin_loader_test.cpp scenario_errors_test.cpp scenario_parameters_test.cpp master_test.cpp csv_writer_test.cpp
   islands_test.cpp island_partition_test.cpp thread_choice_test.cpp step_pool_test.cpp plot_test.cpp cli_test.cpp)
 if(TARGET mechsim_plugin_blocks)
   list(APPEND sources blocks_scenario_test.cpp)

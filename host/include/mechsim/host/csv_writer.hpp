@@ -1,7 +1,7 @@
 #pragma once
 // Results as CSV: header `time [s],comp.var [unit],...`, one row per communication point with
-// 17 significant digits (doubles round-trip exactly), flushed after every row so that a run that
-// fails at t keeps every row before t.
+// 17 significant digits (doubles round-trip exactly), each row written by one unbuffered write so
+// that a run that fails at t keeps every row before t, and no row is torn.
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -27,6 +27,7 @@ class CsvWriter : public ResultSink {
 
   std::filesystem::path path_;
   std::FILE* file_;
+  std::string line_;  // the row being formatted
 };
 
 }  // namespace mechsim::host
