@@ -2,11 +2,20 @@
 // thread) through the host, with the plants' IDA counters per communication step as counters
 // (solver.* locals: steps, residual and Jacobian evaluations, LU factorisations, Newton iterations,
 // failures, re-initialisations). rtf = simulated time / wall time (> 1 is faster than real time).
+// The tolerance tables run a scenario at several plant tolerances and report, beside rtf and the
+// IDA steps, the largest deviation of the recorded plant positions (joint angles in rad, platform
+// or pelvis coordinates in m) from a run at tight tolerances.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "mechsim/host/diagram.hpp"
 #include "mechsim/host/master.hpp"
@@ -39,6 +48,77 @@ void runScenario(benchmark::State& state, const char* file, std::initializer_lis
   state.counters["rtf"] = simulated * static_cast<double>(state.iterations()) / wall;
 }
 
+// Keeps the rows of the recorded plant positions: columns "plant.* [rad]" and "plant.* [m]".
+class PositionSink final : public host::ResultSink {
+ public:
+  void begin(const std::vector<std::string>& labels) override {
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      const std::string& l = labels[i];
+      if (l.rfind("plant.", 0) == 0 && (l.find(" [rad]") != std::string::npos || l.find(" [m]") != std::string::npos))
+        columns_.push_back(i);
+    }
+  }
+  void row(double, const std::vector<double>& values) override {
+    std::vector<double> r;
+    for (std::size_t i : columns_) r.push_back(values[i]);
+    rows.push_back(std::move(r));
+  }
+  std::vector<std::vector<double>> rows;
+
+ private:
+  std::vector<std::size_t> columns_;
+};
+
+PositionSink runPositions(const char* file, const std::vector<std::string>& overrides, double* wall = nullptr) {
+  static const host::PluginRegistry plugins({std::filesystem::path(MECHSIM_BUILD_PLUGIN_DIR)});
+  host::Scenario scenario = host::loadScenario(std::filesystem::path(MECHSIM_SOURCE_DIR) / "scenarios" / file);
+  for (const std::string& o : overrides) host::applyOverride(scenario, o);
+  host::Diagram d = host::Diagram::build(scenario, plugins);
+  PositionSink sink;
+  host::RunOptions options;
+  options.threads = 1;
+  const auto t0 = std::chrono::steady_clock::now();
+  host::runDiagram(d, sink, options);
+  if (wall) *wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const host::SolverCounters& c : host::solverCounters(d))
+    for (const auto& [name, perStep] : c.perStep)
+      if (name == "steps") sink.rows.push_back({perStep});  // last row: IDA steps per communication step
+  return sink;
+}
+
+// rtol = 10^-range(0), atol = rtol · 1e-3 (`rtolKey`, `atolKey`; no atol key: rtol only), against
+// the same scenario at rtol 1e-10 (atol 1e-12), NaN-free positions only.
+void toleranceRow(benchmark::State& state, const char* file, const char* rtolKey, const char* atolKey) {
+  const auto setting = [](const char* key, double value) {
+    std::ostringstream os;
+    os << key << '=' << value;  // "1e-10", not std::to_string's "0.000000"
+    return os.str();
+  };
+  const auto withTolerance = [&](double rtol) {
+    std::vector<std::string> o = {setting(rtolKey, rtol)};
+    if (atolKey) o.push_back(setting(atolKey, rtol * 1e-3));
+    return o;
+  };
+  static std::map<std::string, PositionSink> references;
+  if (!references.count(file)) references.emplace(file, runPositions(file, withTolerance(1e-10)));
+  const PositionSink& reference = references.at(file);
+  const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
+  double wall = 0.0, deviation = 0.0, steps = 0.0, simulated = 0.0;
+  for (auto _ : state) {
+    const PositionSink run = runPositions(file, withTolerance(rtol), &wall);
+    steps = run.rows.back()[0];
+    for (std::size_t k = 0; k + 1 < run.rows.size(); ++k)
+      for (std::size_t j = 0; j < run.rows[k].size(); ++j)
+        if (std::isfinite(run.rows[k][j]) && std::isfinite(reference.rows[k][j]))
+          deviation = std::max(deviation, std::abs(run.rows[k][j] - reference.rows[k][j]));
+    simulated = 1e-3 * static_cast<double>(run.rows.size() - 2);  // rows at 1 ms, t0 included
+  }
+  state.counters["rtol"] = rtol;
+  state.counters["max_position_deviation"] = deviation;
+  state.counters["ida_steps_per_step"] = steps;
+  state.counters["rtf"] = simulated / wall;
+}
+
 void BM_Rus6Tracking(benchmark::State& state) { runScenario(state, "rus6_tracking.yaml"); }
 // The same with IDA's default Jacobian-reuse threshold (0.25), side by side with the plant's 0.9.
 void BM_Rus6TrackingIdaDefaultReuse(benchmark::State& state) {
@@ -47,6 +127,12 @@ void BM_Rus6TrackingIdaDefaultReuse(benchmark::State& state) {
 void BM_Rrrur3Trocar(benchmark::State& state) { runScenario(state, "rrrur3_trocar.yaml"); }
 void BM_Rrrur3StaticHold(benchmark::State& state) { runScenario(state, "rrrur3_static_hold.yaml"); }
 void BM_HumanoidWalk(benchmark::State& state) { runScenario(state, "humanoid_walk.yaml"); }
+void BM_HumanoidWalkTolerance(benchmark::State& state) {
+  toleranceRow(state, "humanoid_walk.yaml", "plant.fd.rtol", "plant.fd.atol");
+}
+void BM_Rus6TrackingTolerance(benchmark::State& state) { toleranceRow(state, "rus6_tracking.yaml", "plant.rtol", nullptr); }
+BENCHMARK(BM_HumanoidWalkTolerance)->DenseRange(4, 8)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Rus6TrackingTolerance)->DenseRange(4, 8)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Rus6Tracking)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_Rus6TrackingIdaDefaultReuse)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_Rrrur3Trocar)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
