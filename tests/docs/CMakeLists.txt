@@ -4,6 +4,11 @@
 # purpose.
 add_library(mechsim_reference_check STATIC reference_check.cpp)
 target_link_libraries(mechsim_reference_check PRIVATE mechsim_warnings)
+# GCC 12 reports std::function members inside libstdc++'s <regex> as maybe uninitialised when built
+# with the sanitizers (a false positive in the library header, not in this code).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(mechsim_reference_check PRIVATE -Wno-maybe-uninitialized)
+endif()
 
 add_executable(mechsim_check_references check_references_main.cpp)
 target_link_libraries(mechsim_check_references PRIVATE mechsim_reference_check mechsim_warnings)
