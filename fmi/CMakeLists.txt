@@ -3,6 +3,7 @@
 #   common/             what export and the FMU binary share: the manifest and the instantiation token
 #   wrapper/            the generic FMU binaries libmechsim_fmu3.so / libmechsim_fmu2.so
 #   export/             modelDescription.xml, bundling, the zip archive (mechsim_fmi_export, for the CLI)
+#   import/             FMUs as host components (mechsim_fmi_import, for the host)
 
 add_library(mechsim_fmi_common STATIC common/src/manifest.cpp common/src/instantiation_token.cpp)
 target_include_directories(mechsim_fmi_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -41,3 +42,13 @@ target_link_libraries(mechsim_fmi_export
   PUBLIC mechsim::host_plugins mechsim_fmi_common
   PRIVATE PkgConfig::LIBZIP tinyxml2::tinyxml2 ${CMAKE_DL_LIBS} mechsim_warnings)
 target_compile_definitions(mechsim_fmi_export PRIVATE MECHSIM_VERSION="${PROJECT_VERSION}")
+
+# FMU import (fmi/README.md, "Import"): FMI 3.0 / 2.0 Co-Simulation FMUs as host components. Only the
+# FMI declarations are shared with the export; the host links it for `kind: fmu`.
+add_library(mechsim_fmi_import STATIC import/src/temporary_folder.cpp import/src/fmu_unzip.cpp
+  import/src/fmu_description.cpp import/src/shared_object.cpp import/src/fmu_component.cpp
+  import/src/fmu3_component.cpp import/src/fmu2_component.cpp import/src/imported_fmu.cpp)
+target_include_directories(mechsim_fmi_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/import/include
+                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mechsim_fmi_import PUBLIC mechsim::interfaces
+  PRIVATE PkgConfig::LIBZIP tinyxml2::tinyxml2 ${CMAKE_DL_LIBS} mechsim_warnings)

@@ -16,7 +16,8 @@ add_library(mechsim_host STATIC
   src/scenario.cpp src/diagram.cpp src/exchange_plan.cpp src/islands.cpp src/island_partition.cpp src/thread_choice.cpp
   src/master.cpp src/step_pool.cpp src/csv_writer.cpp src/plot.cpp src/solver_summary.cpp)
 add_library(mechsim::host ALIAS mechsim_host)
-target_link_libraries(mechsim_host PUBLIC mechsim::host_plugins Threads::Threads PRIVATE yaml-cpp mechsim_warnings)
+target_link_libraries(mechsim_host PUBLIC mechsim::host_plugins mechsim_fmi_import Threads::Threads
+  PRIVATE yaml-cpp mechsim_warnings)
 
 # The `mechsim` program.
 add_executable(mechsim

@@ -1,4 +1,5 @@
 #include <iostream>
+#include <mutex>
 
 #include "arguments.hpp"
 #include "commands.hpp"
@@ -31,6 +32,14 @@ const char* kHelp =
     "Exits 1 if the scenario is invalid or a component fails; the CSV then keeps every row before the\n"
     "failure.\n";
 
+// FMU logger messages, whole lines even when two threads step FMUs.
+void logFmuMessage(const fmi::FmuLogMessage& m) {
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::cerr << "mechsim run: FMU instance '" << m.instance << "' [" << toString(m.status)
+            << (m.category.empty() ? "" : ", " + m.category) << "]: " << m.message << "\n";
+}
+
 }  // namespace
 
 int runCommand(const std::vector<std::string>& argv) {
@@ -52,7 +61,7 @@ int runCommand(const std::vector<std::string>& argv) {
   host::Scenario scenario = host::loadScenario(file);
   if (stop) host::applyStop(scenario, *stop);
   for (const auto& o : overrides) host::applyOverride(scenario, o);
-  host::Diagram diagram = host::Diagram::build(scenario, plugins);
+  host::Diagram diagram = host::Diagram::build(scenario, plugins, logFmuMessage);
 
   std::filesystem::path results = output ? *output : scenario.output;
   if (results.empty()) results = std::filesystem::path(file).stem().string() + ".csv";

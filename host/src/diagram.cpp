@@ -39,17 +39,22 @@ struct Endpoint {
 
 class Builder {
  public:
-  Builder(const Scenario& s, const PluginRegistry& plugins) : scenario_(s), plugins_(plugins) {}
+  Builder(const Scenario& s, const PluginRegistry& plugins, const fmi::FmuLog& log)
+      : scenario_(s), plugins_(plugins), log_(log) {}
 
   void instantiate(std::vector<Instance>& instances) {
     for (const auto& spec : scenario_.components) {
-      std::shared_ptr<Component> component;
-      try {
-        component = plugins_.createComponent(spec.kind);
-      } catch (const PluginLoadError& e) {
-        throw HostError(spec.where + ": component '" + spec.name + "': " + e.what());
+      if (spec.kind == kFmuKind) {
+        instances.push_back({spec.name, "fmu '" + spec.file.string() + "'", spec.where, importFmu(spec)});
+      } else {
+        std::shared_ptr<Component> component;
+        try {
+          component = plugins_.createComponent(spec.kind);
+        } catch (const PluginLoadError& e) {
+          throw HostError(spec.where + ": component '" + spec.name + "': " + e.what());
+        }
+        instances.push_back({spec.name, spec.kind, spec.where, std::move(component)});
       }
-      instances.push_back({spec.name, spec.kind, spec.where, std::move(component)});
       index_[spec.name] = instances.size() - 1;
     }
   }
@@ -80,6 +85,7 @@ class Builder {
     const std::string element = text.substr(dot + 1);
     if (const Port* p = findPort(info, element)) return {it->second, p->elements, p->causality, text, true};
     if (const VariableInfo* v = findVariable(info, element)) return {it->second, {v->valueRef}, v->causality, text, false};
+    refuseIgnored(in, element, where + ": " + context);
     std::vector<std::string> ports;
     for (const auto& p : info.ports) ports.push_back(p.name);
     throw HostError(where + ": " + context + ": component '" + in.name + "' (kind " + in.kind +
@@ -147,7 +153,9 @@ class Builder {
   // Named sets come from the plugin's mechanism description; the component selects one through its
   // `parameter_set` parameter, an index into MechanismDescription::parameterSets (host/README.md).
   void selectParameterSet(const Instance& in, const ComponentSpec& spec) const {
-    const std::string self = spec.parameterSetWhere + ": component '" + spec.name + "' (kind " + spec.kind + ")";
+    const std::string self = spec.parameterSetWhere + ": component '" + spec.name + "' (kind " + in.kind + ")";
+    if (spec.kind == kFmuKind)
+      throw HostError(self + ": an FMU has no named parameter sets; give its 'parameter_set' parameter a number");
     const VariableInfo* v = findVariable(in.component->info(), "parameter_set");
     if (v == nullptr || v->causality != Causality::parameter)
       throw HostError(self + ": this kind has no 'parameter_set' parameter, so it takes no named parameter set");
@@ -173,6 +181,7 @@ class Builder {
     const ComponentInfo& info = in.component->info();
     const std::string self = p.where + ": component '" + in.name + "' (kind " + in.kind + ")";
     const VariableInfo* v = findVariable(info, p.name);
+    if (v == nullptr) refuseIgnored(in, p.name, self);
     if (v == nullptr)
       throw HostError(self + ": no parameter '" + p.name + "' (parameters: " +
                       nameList(variableNames(info, Causality::parameter)) + ")");
@@ -196,17 +205,42 @@ class Builder {
     }
   }
 
+  // Kind fmu: the file is relative to the scenario file's folder.
+  std::shared_ptr<Component> importFmu(const ComponentSpec& spec) {
+    const std::filesystem::path file =
+        spec.file.is_absolute() ? spec.file : scenario_.file.parent_path() / spec.file;
+    try {
+      fmi::ImportedFmu fmu = fmi::importFmu(file, spec.name, log_);
+      ignored_[spec.name] = std::move(fmu.description.ignored);
+      return std::move(fmu.component);
+    } catch (const fmi::FmuError& e) {
+      throw HostError(spec.where + ": component '" + spec.name + "': " + e.what());
+    }
+  }
+
+  // A variable of an FMU that exists but has a type the host does not exchange.
+  void refuseIgnored(const Instance& in, const std::string& name, const std::string& context) const {
+    const auto it = ignored_.find(in.name);
+    if (it == ignored_.end()) return;
+    for (const auto& v : it->second)
+      if (v.name == name)
+        throw HostError(context + ": variable '" + name + "' of component '" + in.name + "' (kind " + in.kind +
+                        ") is of type " + v.type + ": " + v.reason);
+  }
+
   const Scenario& scenario_;
   const PluginRegistry& plugins_;
+  const fmi::FmuLog& log_;
   std::map<std::string, std::size_t> index_;
+  std::map<std::string, std::vector<fmi::IgnoredVariable>> ignored_;  // per FMU instance
 };
 
 }  // namespace
 
-Diagram Diagram::build(const Scenario& scenario, const PluginRegistry& plugins) {
+Diagram Diagram::build(const Scenario& scenario, const PluginRegistry& plugins, const fmi::FmuLog& fmuLog) {
   Diagram d;
   d.experiment_ = scenario.experiment;
-  Builder b(scenario, plugins);
+  Builder b(scenario, plugins, fmuLog);
   b.instantiate(d.instances_);
   b.connect(d.instances_, d.links_);
   b.setParameters(d.instances_, d.links_);

@@ -145,7 +145,7 @@ ParameterSpec parameter(const std::string& key, double value, std::string where)
 ComponentSpec readComponent(const Reader& r, const YAML::Node& n, std::size_t index) {
   const std::string what = "components[" + std::to_string(index) + "]";
   r.expectMap(n, what);
-  r.onlyKeys(n, what, {"name", "kind", "parameters", "parameter_set"});
+  r.onlyKeys(n, what, {"name", "kind", "file", "parameters", "parameter_set"});
   ComponentSpec c;
   c.where = r.at(n);
   c.name = r.text(r.required(n, "name", what), what + ".name");
@@ -154,7 +154,12 @@ ComponentSpec readComponent(const Reader& r, const YAML::Node& n, std::size_t in
                           "' must be letters, digits and '_' and not start with a digit ('.' separates the variable)");
   const std::string self = "component '" + c.name + "'";
   c.kind = r.text(r.required(n, "kind", self), self + ": kind");
+  const bool fmu = c.kind == kFmuKind;
+  if (fmu) c.file = r.text(r.required(n, "file", self + " (kind fmu)"), self + ": file");
+  else if (n["file"]) r.fail(n["file"], self + ": 'file' names an FMU and is only for kind fmu (this is kind " + c.kind + ")");
   if (const YAML::Node set = n["parameter_set"]) {
+    if (fmu)
+      r.fail(set, self + ": an FMU has no named parameter sets; set its parameters (e.g. a 'parameter_set' index) under 'parameters'");
     c.parameterSet = r.text(set, self + ": parameter_set");
     c.parameterSetWhere = r.at(set);
   }

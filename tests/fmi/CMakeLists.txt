@@ -22,3 +22,51 @@ target_compile_definitions(fmi_tests PRIVATE
   MECHSIM_FMI_DRIVER="$<TARGET_FILE:fmi_driver>"
   MECHSIM_FMU_BINARY_DIR="${MECHSIM_FMU_BINARY_DIR}"
   MECHSIM_SLIDER_CRANK_PLUGIN="$<TARGET_FILE:mechsim_plugin_conformance_fixture_correct>")
+
+# An independent exporter: the hand-written FMU of lag_gain/ (plain C, no mechsim or FMI header),
+# FMI 3.0 and 2.0, zipped by CMake into build/tests/fmi/lag_gain3.fmu and lag_gain2.fmu.
+foreach(version 3 2)
+  if(version EQUAL 3)
+    set(platform x86_64-linux)
+  else()
+    set(platform linux64)
+  endif()
+  set(stage ${CMAKE_CURRENT_BINARY_DIR}/lag_gain${version})
+  set(fmu ${CMAKE_CURRENT_BINARY_DIR}/lag_gain${version}.fmu)
+  add_library(lag_gain_fmi${version} MODULE lag_gain/lag_gain_fmi${version}.c)
+  set_target_properties(lag_gain_fmi${version} PROPERTIES PREFIX "" OUTPUT_NAME lag_gain
+    C_STANDARD 99 C_STANDARD_REQUIRED ON C_VISIBILITY_PRESET hidden
+    LIBRARY_OUTPUT_DIRECTORY ${stage}/binaries/${platform})
+  target_compile_options(lag_gain_fmi${version} PRIVATE -Wall -Wextra $<$<BOOL:${MECHSIM_WERROR}>:-Werror>)
+  target_link_libraries(lag_gain_fmi${version} PRIVATE m)
+  add_custom_command(OUTPUT ${fmu}
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/lag_gain/modelDescription${version}.xml
+            ${stage}/modelDescription.xml
+    COMMAND ${CMAKE_COMMAND} -E rm -f ${fmu}
+    COMMAND ${CMAKE_COMMAND} -E tar cf ${fmu} --format=zip modelDescription.xml binaries
+    WORKING_DIRECTORY ${stage}
+    DEPENDS lag_gain_fmi${version} ${CMAKE_CURRENT_SOURCE_DIR}/lag_gain/modelDescription${version}.xml
+    COMMENT "Zipping the hand-written FMU lag_gain${version}.fmu")
+  add_custom_target(lag_gain_fmu${version} DEPENDS ${fmu})
+endforeach()
+
+# FMU import: the hand-written FMUs in scenarios with mechsim plugins, broken FMUs, `describe`; and the
+# round trip (every kind of three shipped scenarios exported and imported again, CSV bit-identical).
+# MECHSIM_REFERENCE_FMUS (optional) is a folder of third-party Reference FMUs with expected results.
+set(MECHSIM_REFERENCE_FMUS "" CACHE PATH
+    "Folder with the Modelica Reference FMUs (fmi2/, fmi3/, expected/); the import test skips them if empty")
+mechsim_add_gtest(NAME fmi_import_tests SOURCES fmi_import_test.cpp fmi_broken_fmu_test.cpp fmi_round_trip_test.cpp
+  fmi_reference_fmus_test.cpp
+  LINK mechsim::host PkgConfig::LIBZIP)
+add_dependencies(fmi_import_tests mechsim lag_gain_fmu3 lag_gain_fmu2 mechsim_fmu3 mechsim_fmu2)
+foreach(plugin blocks rus6 rrrur3 humanoid)
+  if(TARGET mechsim_plugin_${plugin})
+    add_dependencies(fmi_import_tests mechsim_plugin_${plugin})
+  endif()
+endforeach()
+target_compile_definitions(fmi_import_tests PRIVATE
+  MECHSIM_BINARY="$<TARGET_FILE:mechsim>"
+  MECHSIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+  MECHSIM_LAG_GAIN_FMU3="${CMAKE_CURRENT_BINARY_DIR}/lag_gain3.fmu"
+  MECHSIM_LAG_GAIN_FMU2="${CMAKE_CURRENT_BINARY_DIR}/lag_gain2.fmu"
+  MECHSIM_REFERENCE_FMUS="${MECHSIM_REFERENCE_FMUS}")

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mechsim/component.hpp"
+#include "mechsim/fmi/import/imported_fmu.hpp"
 #include "mechsim/host/exchange_plan.hpp"
 #include "mechsim/host/islands.hpp"
 #include "mechsim/host/plugin_loader.hpp"
@@ -18,7 +19,7 @@ namespace mechsim::host {
 
 struct Instance {
   std::string name;
-  std::string kind;
+  std::string kind;   // the plugin kind, or "fmu '<file>'" for kind fmu
   std::string where;  // file:line of its definition
   std::shared_ptr<Component> component;
 };
@@ -31,7 +32,9 @@ struct RecordedVariable {
 
 class Diagram {
  public:
-  static Diagram build(const Scenario& scenario, const PluginRegistry& plugins);
+  // Components of kind fmu are imported from their files (fmi/import); their loggers write to
+  // `fmuLog` (called from the threads that step them) or nowhere if it is empty.
+  static Diagram build(const Scenario& scenario, const PluginRegistry& plugins, const fmi::FmuLog& fmuLog = {});
 
   const Experiment& experiment() const noexcept { return experiment_; }
   const std::vector<Instance>& instances() const noexcept { return instances_; }

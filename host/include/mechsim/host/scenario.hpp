@@ -25,9 +25,13 @@ struct ParameterSpec {
   std::string where;
 };
 
+// The kind that imports an FMU (`file:` names it) instead of taking a kind from a plugin.
+inline constexpr const char* kFmuKind = "fmu";
+
 struct ComponentSpec {
   std::string name;  // instance name: letters, digits, '_' (no '.', which separates it from variables)
   std::string kind;
+  std::filesystem::path file;  // kind fmu: the FMU, relative to the scenario file's folder (as written)
   std::optional<std::string> parameterSet;  // a named parameter set of the kind's plugin
   std::string parameterSetWhere;
   std::vector<ParameterSpec> parameters;

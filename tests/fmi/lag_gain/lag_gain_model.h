@@ -1,0 +1,86 @@
+/* The model of the hand-written test FMU (plain C, no mechsim or FMI header), shared by its FMI 3.0
+ * and FMI 2.0 variants:
+ *   first-order lag  y' = (u - y) / T,  y(0) = y0
+ *   feedthrough gain g = k v
+ * doStep advances the lag by the exact solution for an input held over the step,
+ * y(t + h) = u + (y(t) - u) exp(-h / T), so its only error is round-off.
+ * Value references (the same in both variants): 0 time, 1 T, 2 k, 3 u, 4 v, 5 y, 6 y0, 7 g,
+ * 8 steps (an integer output: the number of steps taken). */
+#ifndef LAG_GAIN_MODEL_H
+#define LAG_GAIN_MODEL_H
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { VR_TIME, VR_T, VR_K, VR_U, VR_V, VR_Y, VR_Y0, VR_G, VR_STEPS, VR_COUNT };
+enum Phase { INSTANTIATED, INITIALIZATION, STEPPING, TERMINATED };
+enum { OK = 0, ERROR = 3 }; /* status values, the same in FMI 2.0 and 3.0 */
+
+typedef void (*ModelLog)(void* model, int status, const char* message);
+
+typedef struct {
+  double value[VR_COUNT]; /* real variables by value reference (VR_STEPS unused) */
+  int steps;
+  enum Phase phase;
+  char name[256];
+  ModelLog log;
+} Model;
+
+/* `m` is zeroed (calloc). */
+static void model_init(Model* m, const char* name, ModelLog log) {
+  m->value[VR_T] = 0.1;
+  m->value[VR_K] = 2.0;
+  m->log = log;
+  snprintf(m->name, sizeof m->name, "%s", name ? name : "");
+}
+
+static int model_fail(Model* m, const char* what) {
+  if (m->log) m->log(m, ERROR, what);
+  return ERROR;
+}
+
+static void model_outputs(Model* m) { m->value[VR_G] = m->value[VR_K] * m->value[VR_V]; }
+
+static int model_set(Model* m, unsigned vr, double x) {
+  char text[160];
+  if (vr == VR_U || vr == VR_V || (vr == VR_K && m->phase != TERMINATED) ||
+      ((vr == VR_T || vr == VR_Y0) && (m->phase == INSTANTIATED || m->phase == INITIALIZATION))) {
+    m->value[vr] = x;
+    model_outputs(m);
+    return OK;
+  }
+  snprintf(text, sizeof text, "set: value reference %u cannot be set now", vr);
+  return model_fail(m, text);
+}
+
+static int model_get(Model* m, unsigned vr, double* x) {
+  if (vr >= VR_COUNT || vr == VR_STEPS) return model_fail(m, "get: no real variable with this value reference");
+  *x = m->value[vr];
+  return OK;
+}
+
+static int model_exit_initialization(Model* m) {
+  char text[160];
+  if (!(m->value[VR_T] > 0)) {
+    snprintf(text, sizeof text, "T = %g s: the time constant must be > 0", m->value[VR_T]);
+    return model_fail(m, text);
+  }
+  m->value[VR_Y] = m->value[VR_Y0];
+  model_outputs(m);
+  m->phase = STEPPING;
+  return OK;
+}
+
+static int model_step(Model* m, double t, double h) {
+  const double u = m->value[VR_U];
+  if (m->phase != STEPPING) return model_fail(m, "doStep: not in step mode");
+  if (fabs(t - m->value[VR_TIME]) > 1e-9 * (1 + fabs(t)) || !(h > 0)) return model_fail(m, "doStep: wrong time or step");
+  m->value[VR_Y] = u + (m->value[VR_Y] - u) * exp(-h / m->value[VR_T]);
+  m->value[VR_TIME] = t + h;
+  ++m->steps;
+  return OK;
+}
+
+#endif
