@@ -67,9 +67,9 @@ TEST_F(BrokenFmu, ZipSlipEntry) {
 }
 
 TEST_F(BrokenFmu, MalformedXmlNamesTheLine) {
-  // Line 8 of the file is the CoSimulation element; an unclosed attribute value breaks it.
+  // Line 7 of the file is the CoSimulation element; an unclosed attribute value breaks it.
   expectError(withXml(replaced(xml_, "<CoSimulation modelIdentifier=\"lag_gain\"", "<CoSimulation modelIdentifier=\"lag_gain")),
-              "': modelDescription.xml:8: malformed XML: ");
+              "': modelDescription.xml:7: malformed XML: ");
 }
 
 TEST_F(BrokenFmu, UnsupportedFmiVersion) {
@@ -91,12 +91,12 @@ TEST_F(BrokenFmu, ScheduledExecutionOnly) {
 
 TEST_F(BrokenFmu, MissingAttribute) {
   expectError(withXml(replaced(xml_, "<Float64 name=\"u\" valueReference=\"3\"", "<Float64 name=\"u\"")),
-              "': modelDescription.xml:18: <Float64 name=\"u\">: attribute 'valueReference' is missing");
+              "': modelDescription.xml:17: <Float64 name=\"u\">: attribute 'valueReference' is missing");
 }
 
 TEST_F(BrokenFmu, DuplicateValueReference) {
   expectError(withXml(replaced(xml_, "name=\"v\" valueReference=\"4\"", "name=\"v\" valueReference=\"3\"")),
-              "modelDescription.xml:19: <Float64 name=\"v\">: valueReference 3 is also that of 'u'");
+              "modelDescription.xml:18: <Float64 name=\"v\">: valueReference 3 is also that of 'u'");
 }
 
 TEST_F(BrokenFmu, DependencyOnNoVariable) {
@@ -107,6 +107,7 @@ TEST_F(BrokenFmu, DependencyOnNoVariable) {
 TEST_F(BrokenFmu, NoBinaryForThisPlatform) {
   auto entries = entries_;
   entries.erase(kBinary3);
+  entries.erase("binaries/x86_64-linux/");
   entries["binaries/x86_64-windows/lag_gain.dll"] = "MZ";
   expectError(with(entries), "': no binary for this platform (x86_64 Linux): binaries/x86_64-linux/lag_gain.so is "
                              "missing (binaries/ holds: x86_64-windows)");

@@ -130,7 +130,8 @@ TEST_P(LagGain, LagAndGainDrivenByATrajectoryBlockMatchTheClosedFormSolutions) {
       atZero += std::pow(-T, d) * quintic(X, D, 0.0, d);
     }
     worstContinuous = std::max(worstContinuous, std::abs(y[n] - (particular - atZero * std::exp(-t[n] / T))));
-    ASSERT_NEAR(u[n], quintic(X, D, t[n], 0), 1e-15) << "t = " << t[n];  // the block itself
+    // The block itself; 1e-14: another evaluation order of the same polynomial (terms up to 7.5 X).
+    ASSERT_NEAR(u[n], quintic(X, D, t[n], 0), 1e-14) << "t = " << t[n];
   }
   EXPECT_LT(worstSampled, 1e-12);
   EXPECT_LT(worstContinuous, h * 1.875 * X / D);
@@ -175,7 +176,7 @@ TEST_P(LagGain, OutputsWithoutDependencyInformationCloseAlgebraicLoops) {
     FAIL() << "the loop was not refused";
   } catch (const HostError& e) {
     EXPECT_NE(std::string(e.what()).find("algebraic loop"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("a.g -> b.v -> b.g -> a.v -> a.g"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("direct-feedthrough cycle b.v -> b.g -> a.v -> a.g -> b.v"), std::string::npos) << e.what();
   }
   // Through the lags' states the same wiring is no loop.
   const std::string states = replaced(replaced(text, "a.g -> b.v", "a.y -> b.u"), "b.g -> a.v", "b.y -> a.u");

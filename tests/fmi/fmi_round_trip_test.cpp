@@ -27,8 +27,13 @@ std::string readAll(const fs::path& file) {
 std::string firstDifference(const std::string& a, const std::string& b) {
   std::istringstream x(a), y(b);
   std::string lx, ly;
-  for (int line = 1; std::getline(x, lx) | static_cast<bool>(std::getline(y, ly)); ++line)
+  for (int line = 1;; ++line) {
+    const bool more = static_cast<bool>(std::getline(x, lx)) | static_cast<bool>(std::getline(y, ly));
+    if (!more) break;
     if (lx != ly) return "line " + std::to_string(line) + ":\n native: " + lx.substr(0, 300) + "\n    fmu: " + ly.substr(0, 300);
+    lx.clear();
+    ly.clear();
+  }
   return "none";
 }
 
