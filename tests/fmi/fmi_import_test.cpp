@@ -159,6 +159,9 @@ TEST_P(LagGain, LoggerMessagesReachTheRunLogWithTheInstanceName) {
   });
   ASSERT_FALSE(lines.empty());
   EXPECT_EQ(lines[0], "lag|ok|logEvents|lag_gain (FMI " + std::string(version() == 3 ? "3.0" : "2.0") + ") instantiated");
+  // The host's own count of what it ignores, in the same log.
+  EXPECT_EQ(lines[1], "lag|warning|mechsim|1 variable(s) of a type or kind the host cannot exchange are ignored: steps (" +
+                          std::string(intType()) + ")");
 }
 
 TEST_P(LagGain, OutputsWithoutDependencyInformationCloseAlgebraicLoops) {

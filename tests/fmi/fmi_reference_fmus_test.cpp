@@ -12,6 +12,7 @@
 
 #include "fmi_import_support.hpp"
 #include "mechsim/fmi/import/imported_fmu.hpp"
+#include "mechsim/host/error.hpp"
 
 namespace mechsim::fmi::test {
 namespace {
@@ -73,10 +74,18 @@ TEST_P(ReferenceFmu, CoSimulationMatchesFmusim) {
   const host::Scenario s = host::loadScenario(writeText(dir / "reference.yaml", text.str()));
   host::Diagram diagram = host::Diagram::build(s, plugins());
   MemorySink sink;
-  host::runDiagram(diagram, sink);
-
   const Table expected = readCsv(expectedFile);
-  ASSERT_EQ(sink.times().size(), expected.rows.size());
+  std::size_t rows = expected.rows.size();
+  try {
+    host::runDiagram(diagram, sink);
+  } catch (const host::HostError& e) {
+    // Stair asks to end the simulation in its step to 9 s: fmusim stops there and records the row at
+    // 9 s; the host stops the run with an error naming the request, keeping the rows before.
+    ASSERT_NE(std::string(e.what()).find("the FMU asks to end the simulation"), std::string::npos) << e.what();
+    EXPECT_EQ(name, "Stair");
+    rows = expected.rows.size() - 1;
+  }
+  ASSERT_EQ(sink.times().size(), rows);
   // Every Float64 / Real output the host records (all of them by default) against fmusim's column.
   // Tolerance: both importers make the same calls with the same step sizes, so the FMU computes the
   // same numbers; fmusim prints 16 or 17 significant digits, hence 1e-15 relative (+1e-15 absolute).
@@ -87,13 +96,13 @@ TEST_P(ReferenceFmu, CoSimulationMatchesFmusim) {
     ASSERT_LT(c, expected.names.size()) << "fmusim did not record output '" << v.name << "'";
     const auto values = sink.column("m." + v.name + " [" + v.unit + "]");
     for (std::size_t r = 0; r < values.size(); ++r) {
-      const double want = std::stod(expected.rows[r][c]);
+      const double want = std::strtod(expected.rows[r][c].c_str(), nullptr);  // subnormals too
       ASSERT_NEAR(values[r], want, 1e-15 * (1 + std::abs(want))) << v.name << " at t = " << sink.times()[r];
     }
     ++compared;
   }
   for (std::size_t r = 0; r < sink.times().size(); ++r)
-    ASSERT_NEAR(sink.times()[r], std::stod(expected.rows[r][0]), 1e-12) << "row " << r;
+    ASSERT_NEAR(sink.times()[r], std::strtod(expected.rows[r][0].c_str(), nullptr), 1e-12) << "row " << r;
   RecordProperty("compared_outputs", static_cast<int>(compared));
 }
 

@@ -43,8 +43,8 @@ TEST_P(RoundTrip, EveryComponentAsItsFmuGivesABitIdenticalCsv) {
   const auto& [scenarioName, version] = GetParam();
   const fs::path dir = scratchDir();
   const fs::path scenario = fs::path(MECHSIM_SCENARIO_DIR) / (scenarioName + ".yaml");
-  // 200 steps (20 under the sanitizers) take the plants through their start and well into the motion.
-  const std::string stop = mechsim::test::kSanitizedBuild ? "0.02" : "0.2";
+  // 600 steps: past the humanoid's support exchange at 0.5 s (20 steps under the sanitizers).
+  const std::string stop = mechsim::test::kSanitizedBuild ? "0.02" : "0.6";
   const host::Scenario s = host::loadScenario(scenario);
 
   fs::create_directories(dir / "fmus");

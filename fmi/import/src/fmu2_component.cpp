@@ -61,6 +61,7 @@ class Fmu2Component final : public FmuComponent {
     get_ = b.function<fmi2GetRealFunction>("fmi2GetReal");
     set_ = b.function<fmi2SetRealFunction>("fmi2SetReal");
     doStep_ = b.function<fmi2DoStepFunction>("fmi2DoStep");
+    booleanStatus_ = b.function<fmi2GetBooleanStatusFunction>("fmi2GetBooleanStatus");
     if (info().canGetAndSetState) {
       getState_ = b.function<fmi2GetFMUstateFunction>("fmi2GetFMUstate");
       setState_ = b.function<fmi2SetFMUstateFunction>("fmi2SetFMUstate");
@@ -111,7 +112,13 @@ class Fmu2Component final : public FmuComponent {
     // The FMU may discard its history only if no state can be restored.
     const Status s = finish("fmi2DoStep", doStep_(instance_, currentTime, stepSize,
                                                   info().canGetAndSetState ? fmi2False : fmi2True));
-    if (s == Status::discard) phase_ = stepFailed;
+    if (s != Status::discard) return s;
+    phase_ = stepFailed;
+    // A discarded step may be the FMU's request to end the simulation (FMI 2.0 §4.2.3).
+    fmi2Boolean terminated = fmi2False;
+    if (booleanStatus_(instance_, fmi2Terminated, &terminated) == fmi2OK && terminated)
+      refuse("fmi2DoStep returned discard: the FMU asks to end the simulation (fmi2Terminated) at t = " +
+             std::to_string(currentTime + stepSize) + " s");
     return s;
   }
 
@@ -164,6 +171,7 @@ class Fmu2Component final : public FmuComponent {
   fmi2GetRealFunction* get_ = nullptr;
   fmi2SetRealFunction* set_ = nullptr;
   fmi2DoStepFunction* doStep_ = nullptr;
+  fmi2GetBooleanStatusFunction* booleanStatus_ = nullptr;
   fmi2GetFMUstateFunction* getState_ = nullptr;
   fmi2SetFMUstateFunction* setState_ = nullptr;
   fmi2FreeFMUstateFunction* freeState_ = nullptr;

@@ -58,6 +58,13 @@ ImportedFmu importFmu(const fs::path& fmu, const std::string& instanceName, cons
   result.component = u.description.fmiVersion == 3
                          ? makeFmu3Component(std::move(context), std::move(u.description), std::move(u.folder), std::move(binary))
                          : makeFmu2Component(std::move(context), std::move(u.description), std::move(u.folder), std::move(binary));
+  if (log && !result.description.ignored.empty()) {
+    std::string list;
+    for (const auto& v : result.description.ignored) list += (list.empty() ? "" : ", ") + v.name + " (" + v.type + ")";
+    const std::string message = std::to_string(result.description.ignored.size()) +
+                                " variable(s) of a type or kind the host cannot exchange are ignored: " + list;
+    log({instanceName, Status::warning, "mechsim", message});
+  }
   return result;
 }
 

@@ -30,7 +30,8 @@ struct ImportedFmu {
   FmuDescription description;
 };
 
-// Throws FmuError naming the file and the element: not a zip, no modelDescription.xml, malformed XML,
+// Variables the host ignores (FmuDescription::ignored) are counted and named in one warning to `log`
+// (category "mechsim"). Throws FmuError naming the file and the element: not a zip, no modelDescription.xml, malformed XML,
 // an unsupported FMI version or interface type, no binary for this platform, a missing function, a
 // version the binary disagrees with, instantiation returning NULL (with what the FMU logged).
 ImportedFmu importFmu(const std::filesystem::path& fmu, const std::string& instanceName, const FmuLog& log = {});
