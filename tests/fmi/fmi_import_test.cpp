@@ -164,6 +164,29 @@ TEST_P(LagGain, LoggerMessagesReachTheRunLogWithTheInstanceName) {
                           std::string(intType()) + ")");
 }
 
+TEST_P(LagGain, TwoIslandsOfFmusGiveTheSameRowsOnTwoThreadsAsOnOne) {
+  const fs::path dir = scratchDir();
+  // Two unconnected copies of the trajectory-and-lag diagram: two islands for the step pool.
+  std::string text = scenario(fmu(), "T: 0.05, k: 3", 0.2);
+  const std::string second = "  - name: traj2\n    kind: trajectory.quintic\n    parameters: {end.x: -1, duration: 1}\n"
+                             "  - name: lag2\n    kind: fmu\n    file: " + fmu() + "\n";
+  text = replaced(text, "connections:\n", second + "connections:\n  - traj2.position.x -> lag2.u\n");
+  text = replaced(text, "record: [", "record: [lag2.y, ");
+  const host::Scenario s = host::loadScenario(writeText(dir / "islands.yaml", text));
+  std::vector<MemorySink> sinks(2);
+  for (unsigned threads : {1u, 2u}) {
+    Diagram d = Diagram::build(s, plugins());
+    ASSERT_EQ(d.islands().size(), 2u);
+    host::RunOptions options;
+    options.threads = threads;
+    options.adaptive = false;  // every step on min(threads, islands) threads
+    const host::RunStatistics stats = host::runDiagram(d, sinks[threads - 1], options);
+    EXPECT_EQ(stats.parallelSteps, threads == 2 ? stats.steps : 0u);
+  }
+  for (const char* column : {"lag.y [1]", "lag.g [1]", "lag2.y [1]"}) EXPECT_EQ(sinks[0].column(column), sinks[1].column(column)) << column;
+  EXPECT_LT(sinks[0].column("lag2.y [1]").back(), -0.01);  // it followed its own trajectory (u(0.2 s) = -0.058)
+}
+
 TEST_P(LagGain, OutputsWithoutDependencyInformationCloseAlgebraicLoops) {
   const fs::path dir = scratchDir();
   // g1 -> v2 and g2 -> v1: g depends on v by the default, so this is a loop; y -> u is not.
@@ -287,6 +310,23 @@ TEST(FmuDescribe, PrintsVariablesCapabilitiesAndIgnoredVariables) {
   const CommandResult bad = runMechsim("describe /nonexistent.fmu");
   EXPECT_EQ(bad.exitCode, 1);
   EXPECT_NE(bad.output.find("FMU '/nonexistent.fmu': no such file"), std::string::npos) << bad.output;
+}
+
+TEST(FmuRun, TheFmuLoggerWritesToTheRunLogWithTheInstanceName) {
+  const fs::path dir = scratchDir();
+  const fs::path file = writeText(dir / "lag.yaml", scenario(MECHSIM_LAG_GAIN_FMU2, "T: 0.05", 0.01));
+  const CommandResult r = runMechsim("run '" + file.string() + "' -o '" + (dir / "lag.csv").string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("mechsim run: FMU instance 'lag' [ok, logEvents]: lag_gain (FMI 2.0) instantiated\n"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("mechsim run: FMU instance 'lag' [warning, mechsim]: 1 variable(s) of a type or kind the host "
+                          "cannot exchange are ignored: steps (Integer)\n"),
+            std::string::npos) << r.output;
+  // A failure in the FMU: its message reaches both the log and the error.
+  const CommandResult bad = runMechsim("run '" + file.string() + "' --set lag.T=0 -o '" + (dir / "bad.csv").string() + "'");
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.output.find("mechsim run: FMU instance 'lag' [error, logStatusError]: T = 0 s: the time constant must be > 0"),
+            std::string::npos) << bad.output;
 }
 
 TEST(FmuScenario, KindFmuNeedsAFileAndTakesNoNamedParameterSet) {

@@ -1,6 +1,7 @@
 /* The FMI 2.0 Co-Simulation variant of the hand-written test FMU (lag_gain_model.h). It declares the
  * FMI types it uses itself, from the standard's documented signatures, and exports the functions a
- * Co-Simulation importer calls plus fmi2GetInteger (a complete FMU exports the whole list). */
+ * Co-Simulation importer calls, fmi2GetBooleanStatus among them, plus fmi2GetInteger (a complete FMU
+ * exports the whole list). */
 #include <stddef.h>
 
 #include "lag_gain_model.h"
@@ -108,4 +109,11 @@ EXPORT int fmi2GetInteger(void* instance, const unsigned vr[], size_t nvr, int v
 EXPORT int fmi2DoStep(void* instance, double t, double h, int noSetFMUStatePriorToCurrentPoint) {
   (void)noSetFMUStatePriorToCurrentPoint;
   return model_step((Model*)instance, t, h);
+}
+
+/* fmi2Terminated (3): this FMU never asks to end the simulation. */
+EXPORT int fmi2GetBooleanStatus(void* instance, int kind, int* value) {
+  if (kind != 3) return model_fail((Model*)instance, "fmi2GetBooleanStatus: only fmi2Terminated is provided");
+  *value = 0;
+  return OK;
 }
