@@ -1,10 +1,12 @@
 // Per-step cost of an imported FMU against the native kind of the same component, side by side:
 //   PdStep/K       controller.pd1 alone (a trivial component), one step = setReal of its 5 inputs,
 //                  doStep, getReal of its output; K = 0 native, 3 FMI 3.0 FMU, 2 FMI 2.0 FMU
-//   Rus6Tracking/K the first 0.2 s of scenarios/rus6_tracking.yaml on one thread with rus6.plant
+//   Rus6Tracking/K the first 1 s of scenarios/rus6_tracking.yaml on one thread with rus6.plant
 //                  native (K = 0) or as its FMU (K = 3, 2); the other components stay native
 // The FMUs are exported by the library `mechsim export-fmu` uses, once, into a temporary folder.
-// Report ns per step (counter ns_per_step) and the ratio FMU / native of the same run.
+// Report the CPU time per step (counter per_step) and the ratio FMU / native of the same run. Each
+// Rus6Tracking iteration builds (untimed) a fresh diagram, so the FMU's binary and bundled libraries
+// are fresh copies whose first steps fault their pages in: 1000 steps amortise that.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -46,9 +48,10 @@ fs::path fmuOf(const std::string& kind, int version) {
   return file;
 }
 
+// Seconds (CPU) per step, printed with an SI prefix (e.g. 88.1ns).
 void counters(benchmark::State& state, double stepsPerIteration) {
-  state.counters["ns_per_step"] =
-      benchmark::Counter(stepsPerIteration * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_step"] =
+      benchmark::Counter(stepsPerIteration, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void PdStep(benchmark::State& state) {
@@ -79,7 +82,7 @@ BENCHMARK(PdStep)->Arg(0)->Arg(3)->Arg(2);
 void Rus6Tracking(benchmark::State& state) {
   const int version = static_cast<int>(state.range(0));
   mechsim::host::Scenario s = mechsim::host::loadScenario(fs::path(MECHSIM_SCENARIO_DIR) / "rus6_tracking.yaml");
-  mechsim::host::applyStop(s, "0.2");
+  mechsim::host::applyStop(s, "1");
   mechsim::host::Scenario run = s;
   if (version != 0) {
     const fs::path file = fmuOf("rus6.plant", version);
@@ -102,7 +105,7 @@ void Rus6Tracking(benchmark::State& state) {
     d = mechsim::host::Diagram();  // terminate and free outside the timing
     state.ResumeTiming();
   }
-  counters(state, 200.0);
+  counters(state, 1000.0);
 }
 BENCHMARK(Rus6Tracking)->Arg(0)->Arg(3)->Arg(2)->Unit(benchmark::kMillisecond);
 
