@@ -21,7 +21,7 @@ std::string importError(const fs::path& fmu) {
   return "no error";
 }
 
-class BrokenFmu : public ::testing::Test {
+class FmiBrokenFmu : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = scratchDir();
@@ -49,62 +49,62 @@ class BrokenFmu : public ::testing::Test {
   std::string xml_;
 };
 
-TEST_F(BrokenFmu, NotAZipArchive) {
+TEST_F(FmiBrokenFmu, NotAZipArchive) {
   const fs::path f = writeText(dir_ / "text.fmu", "modelDescription.xml, but as plain text\n");
   expectError(f, "': not a zip archive (libzip: Not a zip archive); an FMU is a zip file");
 }
 
-TEST_F(BrokenFmu, NoSuchFile) { expectError(dir_ / "missing.fmu", "': no such file"); }
+TEST_F(FmiBrokenFmu, NoSuchFile) { expectError(dir_ / "missing.fmu", "': no such file"); }
 
-TEST_F(BrokenFmu, NoModelDescription) {
+TEST_F(FmiBrokenFmu, NoModelDescription) {
   expectError(with({{kBinary3, entries_.at(kBinary3)}}), "': no modelDescription.xml at the root of the archive");
 }
 
-TEST_F(BrokenFmu, ZipSlipEntry) {
+TEST_F(FmiBrokenFmu, ZipSlipEntry) {
   auto entries = entries_;
   entries["../evil.txt"] = "x";
   expectError(with(entries), "': archive entry '../evil.txt' would be written outside the FMU's folder");
 }
 
-TEST_F(BrokenFmu, MalformedXmlNamesTheLine) {
+TEST_F(FmiBrokenFmu, MalformedXmlNamesTheLine) {
   // Line 7 of the file is the CoSimulation element; an unclosed attribute value breaks it.
   expectError(withXml(replaced(xml_, "<CoSimulation modelIdentifier=\"lag_gain\"", "<CoSimulation modelIdentifier=\"lag_gain")),
               "': modelDescription.xml:7: malformed XML: ");
 }
 
-TEST_F(BrokenFmu, UnsupportedFmiVersion) {
+TEST_F(FmiBrokenFmu, UnsupportedFmiVersion) {
   expectError(withXml(replaced(xml_, "fmiVersion=\"3.0\"", "fmiVersion=\"1.0\"")),
               "': modelDescription.xml:4: <fmiModelDescription>: fmiVersion '1.0' is not supported (this host imports "
               "FMI 3.0 and FMI 2.0)");
 }
 
-TEST_F(BrokenFmu, ModelExchangeOnly) {
+TEST_F(FmiBrokenFmu, ModelExchangeOnly) {
   expectError(withXml(replaced(xml_, "<CoSimulation ", "<ModelExchange ")),
               "': modelDescription.xml:4: <fmiModelDescription>: no <CoSimulation> element: the FMU offers Model "
               "Exchange only; this host imports Co-Simulation FMUs");
 }
 
-TEST_F(BrokenFmu, ScheduledExecutionOnly) {
+TEST_F(FmiBrokenFmu, ScheduledExecutionOnly) {
   expectError(withXml(replaced(xml_, "<CoSimulation ", "<ScheduledExecution ")),
               "no <CoSimulation> element: the FMU offers Scheduled Execution only; this host imports Co-Simulation FMUs");
 }
 
-TEST_F(BrokenFmu, MissingAttribute) {
+TEST_F(FmiBrokenFmu, MissingAttribute) {
   expectError(withXml(replaced(xml_, "<Float64 name=\"u\" valueReference=\"3\"", "<Float64 name=\"u\"")),
               "': modelDescription.xml:17: <Float64 name=\"u\">: attribute 'valueReference' is missing");
 }
 
-TEST_F(BrokenFmu, DuplicateValueReference) {
+TEST_F(FmiBrokenFmu, DuplicateValueReference) {
   expectError(withXml(replaced(xml_, "name=\"v\" valueReference=\"4\"", "name=\"v\" valueReference=\"3\"")),
               "modelDescription.xml:18: <Float64 name=\"v\">: valueReference 3 is also that of 'u'");
 }
 
-TEST_F(BrokenFmu, DependencyOnNoVariable) {
+TEST_F(FmiBrokenFmu, DependencyOnNoVariable) {
   expectError(withXml(replaced(xml_, "<Output valueReference=\"7\"/>", "<Output valueReference=\"7\" dependencies=\"4 42\"/>")),
               "<Output>: dependencies: no variable has valueReference 42");
 }
 
-TEST_F(BrokenFmu, NoBinaryForThisPlatform) {
+TEST_F(FmiBrokenFmu, NoBinaryForThisPlatform) {
   auto entries = entries_;
   entries.erase(kBinary3);
   entries.erase("binaries/x86_64-linux/");
@@ -113,33 +113,33 @@ TEST_F(BrokenFmu, NoBinaryForThisPlatform) {
                              "missing (binaries/ holds: x86_64-windows)");
 }
 
-TEST_F(BrokenFmu, BinaryThatIsNoSharedLibrary) {
+TEST_F(FmiBrokenFmu, BinaryThatIsNoSharedLibrary) {
   auto entries = entries_;
   entries[kBinary3] = "not an ELF file";
   expectError(with(entries), "': binary binaries/x86_64-linux/lag_gain.so cannot be loaded: ");
 }
 
-TEST_F(BrokenFmu, MissingExportedFunction) {
+TEST_F(FmiBrokenFmu, MissingExportedFunction) {
   // The FMI 2.0 build of the same model exports fmi2* functions only.
   auto entries = entries_;
   entries[kBinary3] = entriesOf(lagGainFmu(2)).at(kBinary2);
   expectError(with(entries), "': binary binaries/x86_64-linux/lag_gain.so does not export the FMI function 'fmi3GetVersion'");
 }
 
-TEST_F(BrokenFmu, InstantiationTokenMismatchMakesInstantiateReturnNull) {
+TEST_F(FmiBrokenFmu, InstantiationTokenMismatchMakesInstantiateReturnNull) {
   expectError(withXml(replaced(xml_, "instantiationToken=\"{a5e0c1d2-lag-gain-fmi3}\"", "instantiationToken=\"{other}\"")),
               "': fmi3InstantiateCoSimulation returned NULL for instance 'broken'; the FMU logged: instantiationToken "
               "does not match {a5e0c1d2-lag-gain-fmi3}");
 }
 
-TEST_F(BrokenFmu, GuidMismatchInFmi2MakesInstantiateReturnNull) {
+TEST_F(FmiBrokenFmu, GuidMismatchInFmi2MakesInstantiateReturnNull) {
   auto entries = entriesOf(lagGainFmu(2));
   entries["modelDescription.xml"] = replaced(entries["modelDescription.xml"], "guid=\"{a5e0c1d2-lag-gain-fmi2}\"", "guid=\"{x}\"");
   expectError(with(entries), "': fmi2Instantiate returned NULL for instance 'broken'; the FMU logged: guid {x} does not "
                              "match {a5e0c1d2-lag-gain-fmi2}");
 }
 
-TEST_F(BrokenFmu, ExportedFmuWithAnEditedTokenIsRefusedByItsBinary) {
+TEST_F(FmiBrokenFmu, ExportedFmuWithAnEditedTokenIsRefusedByItsBinary) {
   // A mechsim FMU recomputes its token from the component it loads (fmi/README.md).
   const fs::path exported = dir_ / "pd.fmu";
   const CommandResult r = runMechsim("export-fmu controller.pd2 -o '" + exported.string() + "'");

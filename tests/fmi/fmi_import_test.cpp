@@ -298,7 +298,7 @@ TEST_P(LagGain, CallsOutOfOrderAreRefusedBeforeTheyReachTheFmu) {
 INSTANTIATE_TEST_SUITE_P(Fmi, LagGain, ::testing::Values(3, 2),
                          [](const ::testing::TestParamInfo<int>& p) { return "fmi" + std::to_string(p.param); });
 
-TEST(FmuDescribe, PrintsVariablesCapabilitiesAndIgnoredVariables) {
+TEST(FmiDescribeFmu, PrintsVariablesCapabilitiesAndIgnoredVariables) {
   const CommandResult r = runMechsim(std::string("describe ") + MECHSIM_LAG_GAIN_FMU3);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   for (const char* expected :
@@ -312,7 +312,7 @@ TEST(FmuDescribe, PrintsVariablesCapabilitiesAndIgnoredVariables) {
   EXPECT_NE(bad.output.find("FMU '/nonexistent.fmu': no such file"), std::string::npos) << bad.output;
 }
 
-TEST(FmuRun, TheFmuLoggerWritesToTheRunLogWithTheInstanceName) {
+TEST(FmiRunFmu, TheFmuLoggerWritesToTheRunLogWithTheInstanceName) {
   const fs::path dir = scratchDir();
   const fs::path file = writeText(dir / "lag.yaml", scenario(MECHSIM_LAG_GAIN_FMU2, "T: 0.05", 0.01));
   const CommandResult r = runMechsim("run '" + file.string() + "' -o '" + (dir / "lag.csv").string() + "'");
@@ -329,7 +329,7 @@ TEST(FmuRun, TheFmuLoggerWritesToTheRunLogWithTheInstanceName) {
             std::string::npos) << bad.output;
 }
 
-TEST(FmuScenario, KindFmuNeedsAFileAndTakesNoNamedParameterSet) {
+TEST(FmiKindFmu, KindFmuNeedsAFileAndTakesNoNamedParameterSet) {
   auto error = [](const std::string& text) {
     try {
       host::parseScenario(text, "s.yaml");

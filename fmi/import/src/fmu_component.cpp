@@ -54,6 +54,11 @@ Status FmuComponent::refuse(const std::string& message) noexcept {
 }
 
 Status FmuComponent::outcome(const char* function, int fmiStatus) noexcept {
+  if (fmiStatus == 0) {  // ok after warnings logged outside a call (e.g. while instantiating): in the log only
+    pending_.clear();
+    message_.clear();
+    return Status::ok;
+  }
   Status s = Status::error;
   std::string what;
   if (fmiStatus >= 0 && fmiStatus <= 4) s = static_cast<Status>(fmiStatus);
