@@ -5,23 +5,6 @@
 
 namespace mechsim::fmi {
 
-namespace {
-
-const char* phaseName(unsigned phase) {
-  switch (phase) {
-    case 1: return "instantiated";
-    case 2: return "initialization mode";
-    case 4: return "step mode";
-    case 8: return "step failed (a discarded doStep)";
-    case 16: return "error (after a call returned error)";
-    case 32: return "fatal (after a call returned fatal)";
-    case 64: return "terminated";
-  }
-  return "?";
-}
-
-}  // namespace
-
 FmuComponent::FmuComponent(Context context, FmuDescription description, TemporaryFolder folder, SharedObject binary)
     : context_(std::move(context)), description_(std::move(description)), folder_(std::move(folder)),
       binary_(std::move(binary)) {}
@@ -35,6 +18,19 @@ void FmuComponent::logged(int status, const char* category, const char* message)
     if (s != Status::ok) pending_ += (pending_.empty() ? "" : "; ") + text;
   } catch (...) {  // out of memory: the message is lost, the FMU must not see an exception
   }
+}
+
+const char* FmuComponent::phaseName(unsigned phase) noexcept {
+  switch (phase) {
+    case instantiated: return "instantiated";
+    case initialization: return "initialization mode";
+    case stepping: return "step mode";
+    case stepFailed: return "step failed (a discarded doStep)";
+    case error: return "error (after a call returned error)";
+    case fatal: return "fatal (after a call returned fatal)";
+    case terminated: return "terminated";
+  }
+  return "?";
 }
 
 void FmuComponent::outOfOrder(const char* call) noexcept {

@@ -75,6 +75,7 @@ class FmuComponent : public Component {
   unsigned phase_ = instantiated;
 
  private:
+  static const char* phaseName(unsigned phase) noexcept;
   void outOfOrder(const char* call) noexcept;
   Status outcome(const char* function, int fmiStatus) noexcept;
 

@@ -124,7 +124,7 @@ class DescriptionReader {
       const std::string type = typed->Name();
       const std::string name = r_.text(e, "name");
       const ValueRef ref = r_.unsignedNumber(e, "valueReference", r_.text(e, "valueReference"));
-      otherRefs_.insert(ref);
+      allRefs_.insert(ref);
       variableCount_ = index;
       const std::string causality = r_.text(e, "causality", "local");
       const bool real = type == (r_.fmi3() ? "Float64" : "Real");
@@ -183,7 +183,7 @@ class DescriptionReader {
     for (const XMLElement* e = outputs ? outputs->FirstChildElement(r_.fmi3() ? "Output" : "Unknown") : nullptr; e;
          e = e->NextSiblingElement(r_.fmi3() ? "Output" : "Unknown")) {
       VariableInfo* output = unknown(e, r_.fmi3() ? "valueReference" : "index", r_.text(e, r_.fmi3() ? "valueReference" : "index"));
-      if (output == nullptr) continue;  // an output of a type the host ignores
+      if (output == nullptr || output->causality != Causality::output) continue;  // ignored, or not an output
       const char* list = e->Attribute("dependencies");
       if (list == nullptr) continue;
       output->dependsOn.clear();
@@ -217,7 +217,7 @@ class DescriptionReader {
     if (r_.fmi3()) {
       for (auto& v : d_.info.variables)
         if (v.valueRef == n) return &v;
-      if (otherRefs_.count(n) == 0) r_.fail(e, std::string(attribute) + ": no variable has valueReference " + item);
+      if (allRefs_.count(n) == 0) r_.fail(e, std::string(attribute) + ": no variable has valueReference " + item);
       return nullptr;
     }
     if (auto it = byIndex_.find(n); it != byIndex_.end()) return &d_.info.variables[it->second];
@@ -225,12 +225,11 @@ class DescriptionReader {
     return nullptr;
   }
 
- private:
   const Reader& r_;
   FmuDescription& d_;
   std::map<ValueRef, std::string> refs_;
   std::map<std::size_t, std::size_t> byIndex_;  // 1-based index in ModelVariables -> info.variables
-  std::set<std::uint32_t> otherRefs_;           // every value reference, of any type
+  std::set<std::uint32_t> allRefs_;  // every value reference, of any type
   std::size_t variableCount_ = 0;
 };
 
