@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 
 #include "fmi_import_support.hpp"
@@ -135,6 +136,9 @@ TEST_P(LagGain, LagAndGainDrivenByATrajectoryBlockMatchTheClosedFormSolutions) {
   }
   EXPECT_LT(worstSampled, 1e-12);
   EXPECT_LT(worstContinuous, h * 1.875 * X / D);
+  char worst[64];
+  std::snprintf(worst, sizeof worst, "held input %.3g, continuous input %.3g", worstSampled, worstContinuous);
+  RecordProperty("worst_errors", worst);
   // The hold delays the input by h/2 on average, so y_held(t) ~ y(t - h/2) = y(t) - (h/2) y'(t): at
   // t = 0.5 s, within 10 % (the next terms are O(h/T) = 2 % and O(h^2)).
   const std::size_t mid = 500;
