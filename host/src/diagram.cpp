@@ -181,10 +181,11 @@ class Builder {
     const ComponentInfo& info = in.component->info();
     const std::string self = p.where + ": component '" + in.name + "' (kind " + in.kind + ")";
     const VariableInfo* v = findVariable(info, p.name);
-    if (v == nullptr) refuseIgnored(in, p.name, self);
-    if (v == nullptr)
+    if (v == nullptr) {
+      refuseIgnored(in, p.name, self);
       throw HostError(self + ": no parameter '" + p.name + "' (parameters: " +
                       nameList(variableNames(info, Causality::parameter)) + ")");
+    }
     if (v->causality != Causality::parameter && v->causality != Causality::input)
       throw HostError(self + ": '" + p.name + "' is an " + toString(v->causality) +
                       "; only parameters and input start values can be set");
