@@ -59,8 +59,10 @@ class Collector {
 }  // namespace
 
 bool isSystemRuntime(const std::string& soname) {
+  // The sanitizer runtimes of a -DMECHSIM_SANITIZE build are per process like glibc: the importer
+  // (built with them) has them already, and loading a second copy aborts ("shadow memory range").
   static const char* const kRuntime[] = {"libc.so", "libm.so", "libstdc++.so", "libgcc_s.so", "libpthread.so",
-                                         "libdl.so", "librt.so", "libmvec.so", "ld-linux"};
+                                         "libdl.so", "librt.so", "libmvec.so", "ld-linux", "libasan.so", "libubsan.so"};
   for (const char* r : kRuntime)
     if (soname.rfind(r, 0) == 0) return true;
   return false;
