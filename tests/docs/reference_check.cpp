@@ -80,7 +80,8 @@ const std::regex kListed("^\\s*(,|;|and|or)\\s*" + kSection + "\\s*([0-9]+(\\.[0
 const std::regex kRange("^\\s*(\xE2\x80\x93|-)\\s*(" + kSection + ")?\\s*([0-9]+(\\.[0-9]+)*)");
 // A section of some specification without the document's name.
 const std::regex kUnnamed("(\\b[Ss]pec|ARCHITECTURE)\\s*(" + kSection + "|V?[0-9])");
-const std::regex kOutside("\\.\\./shared|/work/share[d]");
+// A relative path that climbs with "../" (checked against the root once resolved).
+const std::regex kClimbing("(\\.\\./)+[A-Za-z0-9_.-]*");
 const std::regex kIssue("\\b[Ii]ssues?\\s*#?[0-9]+");
 
 void checkLine(const Documents& docs, const fs::path& root, const fs::path& file, int number,
@@ -113,8 +114,17 @@ void checkLine(const Documents& docs, const fs::path& root, const fs::path& file
   }
   for (std::sregex_iterator it(line.begin(), line.end(), kUnnamed), end; it != end; ++it)
     report("'" + (*it)[0].str() + "' names no document: write <document>.md " + kSection + "N");
+  for (std::sregex_iterator it(line.begin(), line.end(), kClimbing), end; it != end; ++it) {
+    const fs::path target = (file.parent_path() / (*it)[0].str()).lexically_normal();
+    if (target.lexically_relative(root).generic_string().rfind("..", 0) == 0)
+      report("'" + (*it)[0].str() + "' points outside the repository");
+  }
+  // An absolute path into the folder that holds the repository, beside it.
+  const std::string beside = root.parent_path().generic_string() + "/";
+  for (auto at = line.find(beside); at != std::string::npos; at = line.find(beside, at + 1))
+    if (line.compare(at + beside.size(), root.filename().string().size(), root.filename().string()) != 0)
+      report("'" + line.substr(at, line.find_first_of(" \t\"'`),", at) - at) + "' points outside the repository");
   std::smatch m;
-  if (std::regex_search(line, m, kOutside)) report("'" + m[0].str() + "' points outside the repository");
   if (std::regex_search(line, m, kIssue)) report("'" + m[0].str() + "': say what, not which issue");
 }
 
@@ -151,7 +161,8 @@ std::vector<std::string> sectionNumbers(const fs::path& document) {
   return numbers;
 }
 
-std::vector<Problem> checkReferences(const fs::path& root, const std::vector<std::string>& excluded) {
+std::vector<Problem> checkReferences(const fs::path& given, const std::vector<std::string>& excluded) {
+  const fs::path root = fs::weakly_canonical(given);  // its parent is the folder beside it
   const auto files = textFiles(root, excluded);
   const Documents docs(root, files);
   std::vector<Problem> problems;

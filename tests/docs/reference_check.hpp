@@ -5,7 +5,9 @@
 // (`docs/mechanisms/rus6.md`) or a file name that is unique among the repository's .md files
 // (`rus6.md`). The section must be a numbered Markdown heading of that document (`## 7.`,
 // `### 7.7 …`). Also refused: a section sign after "spec" or "ARCHITECTURE" without a document
-// name (or "spec" with a bare section number or test label), paths into a shared folder outside the repository, and issue numbers.
+// name (or "spec" with a bare section number or test label), paths that lead outside the repository
+// (a relative "../" path that climbs above the root, an absolute path into the folder beside it) and
+// issue numbers.
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -54,14 +54,21 @@ TEST(DocReferences, PathsOutsideTheRepositoryAndIssueNumbersAreRefused) {
   const fs::path copy = fs::temp_directory_path() / "mechsim_reference_check_outside";
   fs::remove_all(copy);
   fs::create_directories(copy);
+  const std::string beside = copy.parent_path().generic_string() + "/other";
+  fs::create_directories(copy / "docs");
   {
     std::ofstream out(copy / "readme.md");
     out << "See ../" << "shared/docs for the design.\n"
-        << "Fixed in iss" << "ue 12.\n";
+        << "Fixed in iss" << "ue 12.\n"
+        << "Data in " << beside << "/x.csv and " << copy.generic_string() << "/docs (inside).\n";
+    std::ofstream doc(copy / "docs" / "guide.md");
+    doc << "Back to ../readme.md (inside), up to ../../elsewhere (outside).\n";
   }
   EXPECT_EQ(describe(checkReferences(copy, {})),
-            (std::vector<std::string>{"readme.md:1: '../" "shared' points outside the repository",
-                                      "readme.md:2: 'iss" "ue 12': say what, not which issue"}));
+            (std::vector<std::string>{"docs/guide.md:1: '../../elsewhere' points outside the repository",
+                                      "readme.md:1: '../" "shared' points outside the repository",
+                                      "readme.md:2: 'iss" "ue 12': say what, not which issue",
+                                      "readme.md:3: '" + beside + "/x.csv' points outside the repository"}));
   fs::remove_all(copy);
 }
 
