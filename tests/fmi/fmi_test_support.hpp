@@ -2,44 +2,26 @@
 // Helpers for the FMI tests: a scratch folder, shell commands, unzipping an FMU (libzip) and reading
 // its modelDescription.xml (tinyxml2).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <tinyxml2.h>
 #include <zip.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
+
+#include "mechsim/test/scratch_dir.hpp"
+#include "mechsim/test/shell_command.hpp"
 
 namespace mechsim::fmi::test {
 
 namespace fs = std::filesystem;
 
 // A fresh folder per test, named after it.
-inline fs::path scratchDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / "mechsim_fmi_tests" /
-                       (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+inline fs::path scratchDir() { return mechsim::test::scratchDir("mechsim_fmi_tests"); }
 
-struct CommandResult {
-  int exitCode;
-  std::string output;  // stdout and stderr together
-};
-
-inline CommandResult runCommand(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return {-1, "popen failed"};
-  std::string output;
-  char buffer[4096];
-  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using mechsim::test::CommandResult;
+using mechsim::test::runCommand;
 
 inline CommandResult runMechsim(const std::string& args) {
   return runCommand("'" + std::string(MECHSIM_BINARY) + "' " + args);

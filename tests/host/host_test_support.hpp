@@ -2,9 +2,7 @@
 // Helpers for the host tests: a scratch folder, scenario files written from strings, the fixture
 // plugin registry, running the `mechsim` binary, and an in-memory result sink.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,6 +12,8 @@
 #include "mechsim/host/master.hpp"
 #include "mechsim/host/plugin_loader.hpp"
 #include "mechsim/host/result_sink.hpp"
+#include "mechsim/test/scratch_dir.hpp"
+#include "mechsim/test/shell_command.hpp"
 
 namespace mechsim::host::test {
 
@@ -24,14 +24,7 @@ inline const fs::path kBrokenDir = MECHSIM_HOST_BROKEN_DIR;
 inline const fs::path kFixturePlugin = kFixtureDir / "libmechsim_host_fixture.so";
 
 // A fresh folder per test, named after it.
-inline fs::path scratchDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / "mechsim_host_tests" /
-                       (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+inline fs::path scratchDir() { return mechsim::test::scratchDir("mechsim_host_tests"); }
 
 inline fs::path writeFile(const fs::path& file, const std::string& text) {
   std::ofstream(file) << text;
@@ -56,21 +49,11 @@ inline const PluginRegistry& fixturePlugins() {
   return registry;
 }
 
-struct CommandResult {
-  int exitCode;
-  std::string output;  // stdout and stderr together
-};
+using mechsim::test::CommandResult;
 
 // Runs `mechsim ARGS` through the shell (ARGS is shell text), capturing stdout and stderr.
 inline CommandResult runMechsim(const std::string& args, const std::string& env = "") {
-  const std::string command = env + " '" + std::string(MECHSIM_BINARY) + "' " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return {-1, "popen failed"};
-  std::string output;
-  char buffer[4096];
-  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+  return mechsim::test::runCommand(env + " '" + std::string(MECHSIM_BINARY) + "' " + args);
 }
 
 // Runs on `threads` threads in every step (not only where the master finds that it pays), so tests

@@ -309,8 +309,9 @@ void DaeIntegrator::continueAcrossJump(const Eigen::VectorXd& valueJump, const E
   y_ += valueJump;
   yp_ += rateJump;
   constexpr double kRoundingShare = 1e-3 / std::numeric_limits<double>::epsilon();
-  const Eigen::ArrayXd tolerance = m.relativeTolerance * y_.array().abs() + m.absoluteTolerances.array();
-  if ((o.value.array().abs() > kRoundingShare * tolerance).any()) reinitialize(t_, y_, yp_);
+  if ((o.value.array().abs() > kRoundingShare * (m.relativeTolerance * y_.array().abs() + m.absoluteTolerances.array()))
+          .any())
+    reinitialize(t_, y_, yp_);
 }
 
 void DaeIntegrator::advanceTo(double tout) { advanceTo(tout, tout); }

@@ -146,6 +146,14 @@ void GglDae::inputJump(double t, ConstVectorRef q, ConstVectorRef v, ConstVector
   curvatureJump.head(nq_) = dqddot;
 }
 
+void GglDae::continueAcrossInputJump(DaeIntegrator& ida, ConstVectorRef uBefore, ConstVectorRef uAfter) const {
+  if (ida.size() != size()) throw InvalidInputError("GglDae::continueAcrossInputJump: the integrator is not of this DAE");
+  Eigen::VectorXd valueJump, rateJump, curvatureJump;
+  inputJump(ida.time(), ida.y().head(nq_), ida.y().segment(nq_, nv_), uBefore, uAfter, valueJump, rateJump,
+            curvatureJump);
+  ida.continueAcrossJump(valueJump, rateJump, curvatureJump);
+}
+
 void GglDae::consistentValues(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u,
                               Eigen::VectorXd& y, Eigen::VectorXd& yp) const {
   jumpQ_.resize(0);  // a (re)start: the system may have changed (a support exchange, a new load)

@@ -127,11 +127,7 @@ void HumanoidForwardDynamics::reinitialize(double t, Eigen::VectorXd q, Eigen::V
 void HumanoidForwardDynamics::setInput(const Eigen::VectorXd& u) {
   if (u.size() != kJoints) throw core::InvalidInputError("humanoid forward dynamics: u needs 22 joint torques");
   inputFunction_ = nullptr;
-  if (ida_ && !restartPending_ && u != u_) {  // IDA continues across the jump of v̇ (and q̈)
-    Eigen::VectorXd valueJump, rateJump, curvatureJump;
-    dae_.inputJump(time(), q(), v(), u_, u, valueJump, rateJump, curvatureJump);
-    ida_->continueAcrossJump(valueJump, rateJump, curvatureJump);
-  }
+  if (ida_ && !restartPending_ && u != u_) dae_.continueAcrossInputJump(*ida_, u_, u);  // λ, v̇, q̈ jump
   u_ = u;
 }
 

@@ -148,10 +148,8 @@ void Plant::step(double h, const Vector6d& tau) {
   const double t = t_ + h;
   if (!running_ || (tau != tau_ && options_.restartOnInputChange)) {
     restart(tau);
-  } else if (tau != tau_) {  // IDA continues across the jump of q̈ and λ
-    Eigen::VectorXd valueJump, rateJump, curvatureJump;
-    dae_.inputJump(t_, q_, v_, tau_, tau, valueJump, rateJump, curvatureJump);
-    integrator_->continueAcrossJump(valueJump, rateJump, curvatureJump);
+  } else if (tau != tau_) {
+    dae_.continueAcrossInputJump(*integrator_, tau_, tau);  // IDA continues across the jump of q̈ and λ
   }
   tau_ = tau;  // read by the residual
   integrator_->advanceTo(t);

@@ -105,14 +105,11 @@ HoldRun runHolds(const ConstrainedSystem& system, const Eigen::VectorXd& q0, con
     ida.advanceTo(k * kHold);
     run.y.push_back(ida.y());
     const Eigen::VectorXd next = heldInput(k, system.inputSize());
-    const Eigen::VectorXd q = ida.y().head(system.positionSize()), v = ida.y().segment(system.positionSize(), system.velocitySize());
-    if (policy == AtEachHold::continueAcrossJump) {
-      Eigen::VectorXd valueJump, rateJump, curvatureJump;
-      dae.inputJump(ida.time(), q, v, u, next, valueJump, rateJump, curvatureJump);
-      ida.continueAcrossJump(valueJump, rateJump, curvatureJump);
-    }
+    if (policy == AtEachHold::continueAcrossJump) dae.continueAcrossInputJump(ida, u, next);
     u = next;
     if (policy == AtEachHold::restart) {
+      const Eigen::VectorXd q = ida.y().head(system.positionSize());
+      const Eigen::VectorXd v = ida.y().segment(system.positionSize(), system.velocitySize());
       dae.consistentValues(ida.time(), q, v, u, y, yp);
       ida.reinitialize(ida.time(), y, yp);
     }
@@ -224,6 +221,9 @@ TEST(JumpContinuation, RefusesWrongSizesDifferentialValueJumpsAndAStepAhead) {
   } catch (const InvalidInputError& e) {
     EXPECT_NE(std::string(e.what()).find("differential"), std::string::npos) << e.what();
   }
+  const ForcedPendulum pendulum;
+  EXPECT_THROW(GglDae(pendulum).continueAcrossInputJump(ida, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1)),
+               InvalidInputError);  // a 2-component integrator is not the pendulum's 6-component DAE
   ida.advanceTo(0.1, 1.0);  // IDA may now stand beyond t = 0.1
   Eigen::Vector2d algebraic(0.0, 0.5);
   try {

@@ -84,6 +84,9 @@ class GglDae {
   // valueJump = (0, 0, Δλ, 0), rateJump = (0, Δv̇, 0, 0), curvatureJump = (G Δv̇, 0, 0, 0).
   void inputJump(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef uBefore, ConstVectorRef uAfter,
                  Eigen::VectorXd& valueJump, Eigen::VectorXd& rateJump, Eigen::VectorXd& curvatureJump) const;
+  // inputJump at the current point of `ida` (which integrates this DAE), handed to
+  // ida.continueAcrossJump: how a plant goes on when its held input steps from uBefore to uAfter.
+  void continueAcrossInputJump(DaeIntegrator& ida, ConstVectorRef uBefore, ConstVectorRef uAfter) const;
 
   // The drift multiplier that solves F_q = 0 in least squares for given (q, q̇, v):
   // μ* = −(Φ_q Φ_qᵀ)⁻¹ Φ_q (q̇ − G v). It measures how far the discrete q̇ leaves the constraint
