@@ -19,6 +19,14 @@ void ConstrainedSystem::massMatrix(ConstVectorRef q, Eigen::MatrixXd& M) const {
   }
 }
 
+void ConstrainedSystem::inputForces(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u, VectorRef Bu) const {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(velocitySize());
+  Eigen::VectorXd withInput(velocitySize());
+  motionResidual(t, q, v, zero, Eigen::VectorXd::Zero(inputSize()), Bu);
+  motionResidual(t, q, v, zero, u, withInput);
+  Bu -= withInput;
+}
+
 void ConstrainedSystem::jacobianRateTimesVelocity(ConstVectorRef q, ConstVectorRef v, VectorRef jdotV) const {
   const int nq = positionSize();
   Eigen::VectorXd qdot(nq);
@@ -122,12 +130,9 @@ void GglDae::accelerations(double t, ConstVectorRef q, ConstVectorRef v, ConstVe
 
 void GglDae::inputJump(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef uBefore, ConstVectorRef uAfter,
                        Eigen::VectorXd& valueJump, Eigen::VectorXd& rateJump, Eigen::VectorXd& curvatureJump) const {
-  // The saddle-point system is linear in u: [M −Jᵀ; J 0] (Δv̇, Δλ) = (−Δ(h − B u), 0).
-  Eigen::VectorXd before(nv_), after(nv_), rhs = Eigen::VectorXd::Zero(nv_ + nc_);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nv_);
-  system_.motionResidual(t, q, v, zero, uBefore, before);
-  system_.motionResidual(t, q, v, zero, uAfter, after);
-  rhs.head(nv_) = before - after;
+  // The saddle-point system is linear in u: [M −Jᵀ; J 0] (Δv̇, Δλ) = (B Δu, 0).
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nv_ + nc_);
+  system_.inputForces(t, q, v, uAfter - uBefore, rhs.head(nv_));
   // The offset only needs to smooth the kink, not to be exact (IDA still solves the DAE itself):
   // a factorisation of a q a little away is good enough and spares a mass matrix per step.
   constexpr double kJumpFactorizationReach = 1e-3;  // max |Δq|

@@ -85,6 +85,12 @@ void HumanoidSystem::motionResidual(double, core::ConstVectorRef q, core::ConstV
   r.tail<kJoints>() -= u;
 }
 
+void HumanoidSystem::inputForces(double, core::ConstVectorRef, core::ConstVectorRef, core::ConstVectorRef u,
+                                 core::VectorRef Bu) const {
+  Bu.head(Bu.size() - kJoints).setZero();  // the floating base is not actuated
+  Bu.tail<kJoints>() = u;
+}
+
 void HumanoidSystem::massMatrix(core::ConstVectorRef q, Eigen::MatrixXd& M) const {
   qv_ = q;
   kinematicsQ_.resize(0);  // crba writes R and p its own way

@@ -41,6 +41,15 @@ void ClosedLoopSystem::motionResidual(double, core::ConstVectorRef q, core::Cons
   }
 }
 
+void ClosedLoopSystem::inputForces(double, core::ConstVectorRef, core::ConstVectorRef, core::ConstVectorRef u,
+                                   core::VectorRef Bu) const {
+  Bu.setZero();
+  for (int i = 0; i < kChains; ++i) {  // τ76 and τ98 drive the second and third joint of each chain
+    Bu[6 * i + 1] = u[2 * i];
+    Bu[6 * i + 2] = u[2 * i + 1];
+  }
+}
+
 void ClosedLoopSystem::massMatrix(core::ConstVectorRef q, Eigen::MatrixXd& M) const {
   M = Eigen::MatrixXd::Zero(18, 18);
   for (int i = 0; i < kChains; ++i) M.block<6, 6>(6 * i, 6 * i) = chains_.massMatrix(i, q.segment<6>(6 * i));

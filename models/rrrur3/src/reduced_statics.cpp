@@ -13,18 +13,32 @@ Vector6d ReducedSolution::F45(const ChainFrames& f, int chain) const {
   return (Vector6d() << f.R14.transpose() * w[chain].force, f.R14.transpose() * w[chain].moment).finished();
 }
 
-void reducedMatrix(const std::array<ChainFrames, kChains>& frames, ReducedMatrix& A) {
+namespace {
+void fillReducedMatrix(const std::array<Matrix6d, kChains>& J, ReducedMatrix& A) {
   A.setZero();
   for (int i = 0; i < kChains; ++i) {
-    const Matrix6d J = chainJacobian(frames[i]);
-    for (int k = 0; k < 4; ++k) A.block<1, 6>(4 * i + k, 6 * i) = J.col(kPassive[k]).transpose();
+    for (int k = 0; k < 4; ++k) A.block<1, 6>(4 * i + k, 6 * i) = J[i].col(kPassive[k]).transpose();
     A.block<6, 6>(12, 6 * i).setIdentity();  // Σ f_i and Σ moments about P
   }
 }
+}  // namespace
 
-ReducedSolution solveReduced(const MechanismLoads& loads) {
+void reducedMatrix(const std::array<ChainFrames, kChains>& frames, ReducedMatrix& A) {
+  std::array<Matrix6d, kChains> J;
+  for (int i = 0; i < kChains; ++i) J[i] = chainJacobian(frames[i]);
+  fillReducedMatrix(J, A);
+}
+
+ReducedStatics::ReducedStatics(const std::array<ChainFrames, kChains>& frames) {
+  for (int i = 0; i < kChains; ++i) J_[i] = chainJacobian(frames[i]);
   ReducedMatrix A;
-  reducedMatrix(loads.frames, A);
+  fillReducedMatrix(J_, A);
+  lu_.compute(A);
+  rcond_ = lu_.rcond();
+  if (!(rcond_ >= kParallelRcond)) throw ParallelSingular("reduced 18x18 statics", rcond_);
+}
+
+ReducedSolution ReducedStatics::solve(const MechanismLoads& loads) const {
   Eigen::Matrix<double, 18, 1> rhs;
   std::array<Vector6d, kChains> tauLinks;
   for (int i = 0; i < kChains; ++i) {
@@ -35,20 +49,19 @@ ReducedSolution solveReduced(const MechanismLoads& loads) {
   const core::Wrench& d5 = loads.platform.dAlembert;
   rhs.segment<3>(12) = d5.force - loads.externalAtP.force;
   rhs.segment<3>(15) = d5.moment + (loads.platform.cog - P).cross(d5.force) - loads.externalAtP.moment;
-  const Eigen::PartialPivLU<ReducedMatrix> lu(A);
+  const Eigen::Matrix<double, 18, 1> x = lu_.solve(rhs);
   ReducedSolution s;
-  s.rcond = lu.rcond();
-  if (!(s.rcond >= kParallelRcond)) throw ParallelSingular("reduced 18x18 statics", s.rcond);
-  const Eigen::Matrix<double, 18, 1> x = lu.solve(rhs);
+  s.rcond = rcond_;
   for (int i = 0; i < kChains; ++i) {
     const ChainFrames& f = loads.frames[i];
     const Vector6d wP = x.segment<6>(6 * i);
-    const Matrix6d J = chainJacobian(f);
-    for (int k = 0; k < 2; ++k) s.tau[2 * i + k] = tauLinks[i][kActuated[k]] + J.col(kActuated[k]).dot(wP);
+    for (int k = 0; k < 2; ++k) s.tau[2 * i + k] = tauLinks[i][kActuated[k]] + J_[i].col(kActuated[k]).dot(wP);
     s.w[i].force = wP.head<3>();
     s.w[i].moment = wP.tail<3>() + (f.P - f.O13).cross(wP.head<3>());  // about o1413
   }
   return s;
 }
+
+ReducedSolution solveReduced(const MechanismLoads& loads) { return ReducedStatics(loads.frames).solve(loads); }
 
 }  // namespace mechsim::rrrur3

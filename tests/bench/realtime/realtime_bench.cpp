@@ -1,7 +1,9 @@
 // Real-time factor of every shipped plant scenario (1 ms communication step, the whole horizon, one
 // thread) through the host, with the plants' IDA counters per communication step as counters
 // (solver.* locals: steps, residual and Jacobian evaluations, LU factorisations, Newton iterations,
-// failures, re-initialisations). rtf = simulated time / wall time (> 1 is faster than real time).
+// failures, re-initialisations). rtf = simulated time / wall time (> 1 is faster than real time);
+// rtf_cpu = simulated time / CPU time of the running thread, the figure an idle machine would give
+// on these shared VMs, where a busy neighbour stretches wall time but not the thread's CPU time.
 // The tolerance tables run a scenario at several plant tolerances and report, beside rtf and the
 // IDA steps, the largest deviation of the recorded plant positions (joint angles in rad, platform
 // or pelvis coordinates in m) from a run at tight tolerances.
@@ -10,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <initializer_list>
 #include <map>
@@ -27,25 +30,34 @@ namespace {
 
 namespace host = mechsim::host;
 
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // `overrides` as `mechsim run --set`.
 void runScenario(benchmark::State& state, const char* file, std::initializer_list<const char*> overrides = {}) {
   static const host::PluginRegistry plugins({std::filesystem::path(MECHSIM_BUILD_PLUGIN_DIR)});
   host::Scenario scenario = host::loadScenario(std::filesystem::path(MECHSIM_SOURCE_DIR) / "scenarios" / file);
   for (const char* o : overrides) host::applyOverride(scenario, o);
   const double simulated = scenario.experiment.stop - scenario.experiment.start;
-  double wall = 0.0;
+  double wall = 0.0, cpu = 0.0;
   for (auto _ : state) {
     host::Diagram d = host::Diagram::build(scenario, plugins);
     host::DiscardSink sink;
     host::RunOptions options;
     options.threads = 1;
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = threadCpuSeconds();
     host::runDiagram(d, sink, options);
+    cpu += threadCpuSeconds() - c0;
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (const host::SolverCounters& c : host::solverCounters(d))
       for (const auto& [name, perStep] : c.perStep) state.counters[c.component + "." + name] = perStep;
   }
   state.counters["rtf"] = simulated * static_cast<double>(state.iterations()) / wall;
+  state.counters["rtf_cpu"] = simulated * static_cast<double>(state.iterations()) / cpu;
 }
 
 // Keeps the rows of the recorded plant positions: columns "plant.* [rad]" and "plant.* [m]".

@@ -180,6 +180,20 @@ TEST(HumanoidForwardDynamics, StructuredJacobianMatchesCentralDifferences) {
   EXPECT_EQ(dae.jacobianResidualEvaluations(), kNq + kNv + 1);
 }
 
+TEST(HumanoidForwardDynamics, InputForcesAreTheResidualDifference) {
+  // B u = [0_6; u] against the residual without and with u (ConstrainedSystem's default), mid-step:
+  // both evaluate the same RNEA, so they differ by the rounding of |h| ~ 1e3 N·m.
+  const HumanoidModel m;
+  Reference ref(m);
+  ref.at(0.23);
+  const HumanoidSystem system(m);
+  Eigen::VectorXd Bu(kNv), byResidual(kNv);
+  system.inputForces(0.0, ref.q, ref.v, ref.r.tau, Bu);
+  system.core::ConstrainedSystem::inputForces(0.0, ref.q, ref.v, ref.r.tau, byResidual);
+  EXPECT_LT((Bu - byResidual).cwiseAbs().maxCoeff(), 1e-11);
+  EXPECT_EQ(Bu.head<6>().cwiseAbs().maxCoeff(), 0.0);  // the floating base is not actuated
+}
+
 TEST(HumanoidForwardDynamics, SingleSupportHoldStaysAtRest) {
   // V32: the t = 0 R1 pose at rest on the left foot, with the physical-mode torques for ν̇ = 0.
   const HumanoidModel m;

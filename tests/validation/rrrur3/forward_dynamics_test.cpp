@@ -159,6 +159,22 @@ TEST(Rrrur3ForwardDynamics, StructuredJacobianMatchesCentralDifferences) {
   EXPECT_LT((J - reference).rightCols(2 * kConstraints).cwiseAbs().maxCoeff(), 1e-8);  // exact columns
 }
 
+TEST(Rrrur3ForwardDynamics, InputForcesAreTheResidualDifference) {
+  // The plant's B u (used for the jumps of the held torques) against the residual without and with
+  // u, ConstrainedSystem's default: both sides evaluate the same open-chain dynamics, so they differ
+  // by the rounding of |ID| ~ 1 N·m only.
+  const Model model(Parameters::thesis());
+  const PathState s = pathState(model, thesisTrajectory(), 2.5);
+  const ClosedLoopSystem system(model);
+  const Vector6d u = (Vector6d() << 0.3, -0.2, 0.1, 0.7, -0.5, 0.25).finished();
+  Eigen::VectorXd Bu(18), byResidual(18);
+  system.inputForces(0.0, s.q, s.qd, u, Bu);
+  system.core::ConstrainedSystem::inputForces(0.0, s.q, s.qd, u, byResidual);
+  EXPECT_LT((Bu - byResidual).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_EQ(Bu[1], u[0]);   // τ76 of chain 1 drives its second joint
+  EXPECT_EQ(Bu[14], u[5]);  // τ98 of chain 3 its third
+}
+
 TEST(Rrrur3ForwardDynamics, V20_ConsistentInitialisationAndRest) {
   const Model model(Parameters::thesis());
   const core::QuinticPoseTrajectory path = thesisTrajectory();

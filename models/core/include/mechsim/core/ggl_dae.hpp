@@ -35,6 +35,10 @@ class ConstrainedSystem {
   // implementation may use a recursive inverse-dynamics pass instead of forming M.
   virtual void motionResidual(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef vdot,
                               ConstVectorRef u, VectorRef r) const = 0;
+  // B u (nv), the generalized forces of the inputs, used for the jump of the held inputs. The default
+  // is motionResidual at u = 0 minus at u (exact, the residual is affine in u); override it where B is
+  // known, which spares two dynamics passes per communication step.
+  virtual void inputForces(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u, VectorRef Bu) const;
   // M(q) (nv × nv), used for consistent accelerations. The default evaluates motionResidual nv + 1
   // times (exact, since motionResidual is linear in v̇).
   virtual void massMatrix(ConstVectorRef q, Eigen::MatrixXd& M) const;

@@ -39,6 +39,8 @@ class HumanoidSystem final : public core::ConstrainedSystem {
   // RNEA: M ν̇ + h − [0_6; u].
   void motionResidual(double t, core::ConstVectorRef q, core::ConstVectorRef v, core::ConstVectorRef vdot,
                       core::ConstVectorRef u, core::VectorRef r) const override;
+  void inputForces(double t, core::ConstVectorRef q, core::ConstVectorRef v, core::ConstVectorRef u,
+                   core::VectorRef Bu) const override;
   void massMatrix(core::ConstVectorRef q, Eigen::MatrixXd& M) const override;  // CRBA
   void jacobianRateTimesVelocity(core::ConstVectorRef q, core::ConstVectorRef v, core::VectorRef jdotV) const override;
   double energy(core::ConstVectorRef q, core::ConstVectorRef v) const override;

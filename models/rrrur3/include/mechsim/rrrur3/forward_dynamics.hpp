@@ -27,6 +27,8 @@ class ClosedLoopSystem final : public core::ConstrainedSystem {
   void constraintJacobians(core::ConstVectorRef q, Eigen::MatrixXd& phiQ, Eigen::MatrixXd& J) const override;
   void motionResidual(double t, core::ConstVectorRef q, core::ConstVectorRef v, core::ConstVectorRef vdot,
                       core::ConstVectorRef u, core::VectorRef r) const override;
+  void inputForces(double t, core::ConstVectorRef q, core::ConstVectorRef v, core::ConstVectorRef u,
+                   core::VectorRef Bu) const override;
   void massMatrix(core::ConstVectorRef q, Eigen::MatrixXd& M) const override;
   void jacobianRateTimesVelocity(core::ConstVectorRef q, core::ConstVectorRef v, core::VectorRef jdotV) const override;
   double energy(core::ConstVectorRef q, core::ConstVectorRef v) const override;

@@ -23,7 +23,22 @@ struct ReducedSolution {
 
 // The 18×18 matrix at a configuration (unknowns: force and moment about P of each w_i).
 void reducedMatrix(const std::array<ChainFrames, kChains>& frames, ReducedMatrix& A);
-// Throws ParallelSingular if rcond < kParallelRcond, naming the formulation.
-ReducedSolution solveReduced(const MechanismLoads& loads);
+
+// The factorised 18×18 matrix of one configuration, for several load cases there (a controller's
+// feedforward and commanded torques share one LU and one type-II check).
+class ReducedStatics {
+ public:
+  // Throws ParallelSingular if rcond < kParallelRcond, naming the formulation.
+  explicit ReducedStatics(const std::array<ChainFrames, kChains>& frames);
+  // loads.frames must be the frames given to the constructor.
+  ReducedSolution solve(const MechanismLoads& loads) const;
+
+ private:
+  std::array<Matrix6d, kChains> J_;  // chain Jacobians (columns: joint twists about P)
+  Eigen::PartialPivLU<ReducedMatrix> lu_;
+  double rcond_ = 0.0;
+};
+
+ReducedSolution solveReduced(const MechanismLoads& loads);  // ReducedStatics(loads.frames).solve(loads)
 
 }  // namespace mechsim::rrrur3
