@@ -1,6 +1,6 @@
 #include "mechsim/core/tree_kinematics.hpp"
 
-#include <Eigen/Geometry>
+#include "mechsim/core/joint_transforms.hpp"
 
 namespace mechsim::core {
 
@@ -10,34 +10,24 @@ enum class Level { position, velocity, acceleration };
 
 void run(const KinematicTree& model, TreeData& d, const Eigen::VectorXd& q, const Eigen::VectorXd* v,
          const Eigen::VectorXd* a, Level level) {
+  jointTransforms(model, d, q, true);  // R and p by the axis-specialised products of the body-frame kernels
   for (int i = 0; i < model.bodyCount(); ++i) {
     const TreeBody& b = model.body(i);
     const auto k = static_cast<std::size_t>(i);
     const bool root = b.parent < 0;
     const auto pk = static_cast<std::size_t>(root ? 0 : b.parent);
-    const Eigen::Matrix3d Rp = root ? Eigen::Matrix3d::Identity() : d.R[pk];
-    const Eigen::Vector3d pp = root ? Eigen::Vector3d::Zero() : d.p[pk];
-    const Eigen::Matrix3d Rj = Rp * b.jointRotation;
     switch (b.joint) {
       case JointType::revolute: {
-        d.R[k] = Rj * Eigen::AngleAxisd(q[b.qIndex], b.axis).toRotationMatrix();
-        d.p[k] = pp + Rp * b.jointOrigin;
-        const Eigen::Vector3d axis = Rj * b.axis;
+        const Eigen::Vector3d axis = d.R[k] * b.axis;  // R_axis(q) leaves its own axis fixed
         d.S[k].col(0) << axis, d.p[k].cross(axis);
         break;
       }
       case JointType::fixed:
-        d.R[k] = Rj;
-        d.p[k] = pp + Rp * b.jointOrigin;
         break;
-      case JointType::freeFlyer: {
-        const Eigen::Quaterniond quat(q[b.qIndex], q[b.qIndex + 1], q[b.qIndex + 2], q[b.qIndex + 3]);
-        d.R[k] = quat.normalized().toRotationMatrix();
-        d.p[k] = q.segment<3>(b.qIndex + 4);
+      case JointType::freeFlyer:
         d.S[k].setIdentity();
         d.S[k].bottomLeftCorner<3, 3>() = skew(d.p[k]);
         break;
-      }
     }
     d.com[k] = d.p[k] + d.R[k] * b.inertia.com;
     if (level == Level::position) continue;

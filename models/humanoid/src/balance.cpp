@@ -10,7 +10,7 @@ ZmpExcursion zmpExcursion(const HumanoidModel& model, const GaitParameters& gp, 
   physical.idMode = IdMode::physical;
   const HumanoidModel m(physical);
   LegIk ik(m);
-  HumanoidInverseDynamics id(m);
+  HumanoidInverseDynamics id(m, IdMethod::rnea);  // the ZMP needs only the base rows; RNEA is the cheaper pass
   const Gait gait(gp);
   ZmpExcursion z;
   z.insideSole = true;

@@ -76,6 +76,7 @@ void HumanoidForwardDynamics::initialize(double t0, const Eigen::VectorXd& q, co
   o.absoluteTolerances.head(kNq + kNv).setConstant(options_.atol);
   o.initialStepSize = options_.initialStepSize;
   o.jacobianReuseCjChange = options_.jacobianReuseCjChange;
+  o.newtonConvergenceCoefficient = options_.newtonConvergenceCoefficient;
   o.residualsPerJacobian = dae_.jacobianResidualEvaluations();
   ida_ = std::make_unique<core::DaeIntegrator>(
       dae_.size(),

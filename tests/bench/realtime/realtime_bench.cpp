@@ -81,7 +81,8 @@ class PositionSink final : public host::ResultSink {
   std::vector<std::size_t> columns_;
 };
 
-PositionSink runPositions(const char* file, const std::vector<std::string>& overrides, double* wall = nullptr) {
+PositionSink runPositions(const char* file, const std::vector<std::string>& overrides, double* wall = nullptr,
+                          double* cpu = nullptr) {
   static const host::PluginRegistry plugins({std::filesystem::path(MECHSIM_BUILD_PLUGIN_DIR)});
   host::Scenario scenario = host::loadScenario(std::filesystem::path(MECHSIM_SOURCE_DIR) / "scenarios" / file);
   for (const std::string& o : overrides) host::applyOverride(scenario, o);
@@ -90,7 +91,9 @@ PositionSink runPositions(const char* file, const std::vector<std::string>& over
   host::RunOptions options;
   options.threads = 1;
   const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = threadCpuSeconds();
   host::runDiagram(d, sink, options);
+  if (cpu) *cpu = threadCpuSeconds() - c0;
   if (wall) *wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const host::SolverCounters& c : host::solverCounters(d))
     for (const auto& [name, perStep] : c.perStep)
@@ -98,9 +101,10 @@ PositionSink runPositions(const char* file, const std::vector<std::string>& over
   return sink;
 }
 
-// rtol = 10^-range(0), atol = rtol · 1e-3 (`rtolKey`, `atolKey`; no atol key: rtol only), against
-// the same scenario at rtol 1e-10 (atol 1e-12), NaN-free positions only.
-void toleranceRow(benchmark::State& state, const char* file, const char* rtolKey, const char* atolKey) {
+// rtol = 10^-range(0), atol = rtol · atolPerRtol (`rtolKey`, `atolKey`; no atol key: rtol only),
+// against the same scenario at rtol 1e-10 (and its atol), NaN-free positions only.
+void toleranceRow(benchmark::State& state, const char* file, const char* rtolKey, const char* atolKey,
+                  double atolPerRtol = 0.0) {
   const auto setting = [](const char* key, double value) {
     std::ostringstream os;
     os << key << '=' << value;  // "1e-10", not std::to_string's "0.000000"
@@ -108,16 +112,16 @@ void toleranceRow(benchmark::State& state, const char* file, const char* rtolKey
   };
   const auto withTolerance = [&](double rtol) {
     std::vector<std::string> o = {setting(rtolKey, rtol)};
-    if (atolKey) o.push_back(setting(atolKey, rtol * 1e-3));
+    if (atolKey) o.push_back(setting(atolKey, rtol * atolPerRtol));
     return o;
   };
   static std::map<std::string, PositionSink> references;
   if (!references.count(file)) references.emplace(file, runPositions(file, withTolerance(1e-10)));
   const PositionSink& reference = references.at(file);
   const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
-  double wall = 0.0, deviation = 0.0, steps = 0.0, simulated = 0.0;
+  double wall = 0.0, cpu = 0.0, deviation = 0.0, steps = 0.0, simulated = 0.0;
   for (auto _ : state) {
-    const PositionSink run = runPositions(file, withTolerance(rtol), &wall);
+    const PositionSink run = runPositions(file, withTolerance(rtol), &wall, &cpu);
     steps = run.rows.back()[0];
     for (std::size_t k = 0; k + 1 < run.rows.size(); ++k)
       for (std::size_t j = 0; j < run.rows[k].size(); ++j)
@@ -129,6 +133,7 @@ void toleranceRow(benchmark::State& state, const char* file, const char* rtolKey
   state.counters["max_position_deviation"] = deviation;
   state.counters["ida_steps_per_step"] = steps;
   state.counters["rtf"] = simulated / wall;
+  state.counters["rtf_cpu"] = simulated / cpu;
 }
 
 void BM_Rus6Tracking(benchmark::State& state) { runScenario(state, "rus6_tracking.yaml"); }
@@ -140,7 +145,7 @@ void BM_Rrrur3Trocar(benchmark::State& state) { runScenario(state, "rrrur3_troca
 void BM_Rrrur3StaticHold(benchmark::State& state) { runScenario(state, "rrrur3_static_hold.yaml"); }
 void BM_HumanoidWalk(benchmark::State& state) { runScenario(state, "humanoid_walk.yaml"); }
 void BM_HumanoidWalkTolerance(benchmark::State& state) {
-  toleranceRow(state, "humanoid_walk.yaml", "plant.fd.rtol", "plant.fd.atol");
+  toleranceRow(state, "humanoid_walk.yaml", "plant.fd.rtol", "plant.fd.atol", 1.0);  // atol = rtol, as the default
 }
 void BM_Rus6TrackingTolerance(benchmark::State& state) { toleranceRow(state, "rus6_tracking.yaml", "plant.rtol", nullptr); }
 BENCHMARK(BM_HumanoidWalkTolerance)->DenseRange(4, 8)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -25,6 +25,7 @@ struct ForwardDynamicsOptions {
   Side firstStance = Side::left;      // contact.first_stance
   double initialStepSize = 1e-5;      // s; IDA's own first guess can be ~1e-11 s (singular Newton matrix)
   double jacobianReuseCjChange = 0.25;  // fd.jacobian_reuse (core::DaeOptions; the plant's default is 0.9)
+  double newtonConvergenceCoefficient = 0.01;  // core::DaeOptions
 };
 
 // What happened at a support exchange (humanoid.md §11.4 item 6).

@@ -42,7 +42,7 @@ class PlantComponent final : public HumanoidComponent {
   std::string zyzSingularWarning() const;  // the pelvis at the ZYZ singularity (humanoid.md §7)
   Eigen::VectorXd torques() const;
 
-  double rtol_ = 1e-6, atol_ = 1e-9, contactMode_ = 0, stepTime_ = 0.5, firstStance_ = 0;
+  double rtol_ = 1e-7, atol_ = 1e-7, contactMode_ = 0, stepTime_ = 0.5, firstStance_ = 0;
   double jacobianReuse_ = sdk::kPlantJacobianReuse;
   std::array<double, humanoid::kJoints> tau_{};
   FrameVariables initPelvis_;
