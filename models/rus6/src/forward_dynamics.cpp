@@ -79,6 +79,12 @@ void ForwardDynamicsSystem::motionResidual(double, core::ConstVectorRef q, core:
   r.segment<3>(kQ) = m.Q.transpose() * w.moment;  // body components, as ω_b
 }
 
+void ForwardDynamicsSystem::inputForces(double, core::ConstVectorRef, core::ConstVectorRef, core::ConstVectorRef u,
+                                        core::VectorRef Bu) const {
+  Bu.setZero();
+  for (int i = 0; i < kLegs; ++i) Bu[3 * i] = u[i];
+}
+
 void ForwardDynamicsSystem::jacobianRateTimesVelocity(core::ConstVectorRef q, core::ConstVectorRef v,
                                                       core::VectorRef jdotV) const {
   const Eigen::Matrix3d Qp = rotation(q);

@@ -76,6 +76,20 @@ TEST(Rus6ForwardDynamics, ConstraintJacobiansMatchFiniteDifferences) {
     }
 }
 
+TEST(Rus6ForwardDynamics, InputForcesAreTheResidualDifference) {
+  // B u (the jumps of the held torques) against the residual without and with u, ConstrainedSystem's
+  // default: the same dynamics pass on both sides, so they differ by the rounding of |Q*| ~ 1 N·m.
+  const Model model = makeModel();
+  const System system(model, {});
+  const State s = trajectoryState(model, 4.5, AssemblyMode::A);
+  const Eigen::VectorXd u = (Eigen::VectorXd(6) << 0.3, -0.2, 0.1, 0.7, -0.5, 0.25).finished();
+  Eigen::VectorXd Bu(System::kVelocities), byResidual(System::kVelocities);
+  system.inputForces(0.0, s.q, s.v, u, Bu);
+  system.mechsim::core::ConstrainedSystem::inputForces(0.0, s.q, s.v, u, byResidual);
+  EXPECT_LT((Bu - byResidual).cwiseAbs().maxCoeff(), 1e-13);
+  EXPECT_EQ(Bu[3], u[1]);  // the torque of crank 2 drives its angle θ_2
+}
+
 TEST(Rus6ForwardDynamics, MassMatrixIsSymmetricPositiveDefinite) {
   const Model model = makeModel();
   const System system(model, {});

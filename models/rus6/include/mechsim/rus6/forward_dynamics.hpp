@@ -38,6 +38,9 @@ class ForwardDynamicsSystem : public core::ConstrainedSystem {
   void constraintJacobians(core::ConstVectorRef q, Eigen::MatrixXd& phiQ, Eigen::MatrixXd& J) const override;
   void motionResidual(double t, core::ConstVectorRef q, core::ConstVectorRef v, core::ConstVectorRef vdot,
                       core::ConstVectorRef u, core::VectorRef r) const override;
+  // B u: crank torque u_i acts on the crank angle θ_i, v index 3i.
+  void inputForces(double t, core::ConstVectorRef q, core::ConstVectorRef v, core::ConstVectorRef u,
+                   core::VectorRef Bu) const override;
   // Analytic: γ_i = Qp (ω_b × (ω_b × s_i)) − c_i (rus6.md §7.5).
   void jacobianRateTimesVelocity(core::ConstVectorRef q, core::ConstVectorRef v, core::VectorRef jdotV) const override;
   double energy(core::ConstVectorRef q, core::ConstVectorRef v) const override;
