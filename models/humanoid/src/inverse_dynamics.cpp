@@ -78,7 +78,8 @@ void HumanoidInverseDynamics::compute(const Eigen::VectorXd& q, const Eigen::Vec
     r.warning = os.str();
     return;
   }
-  core::forwardKinematics(model_.tree(), data_, q);
+  // data_ holds the world poses of q: from bias's forward kinematics, which RNEA with foot loads
+  // rewrites by the same joint transforms.
   const Eigen::Vector3d c = q.segment<3>(4);
   // Per stance foot: the base block of J_Sᵀ maps λ = [n_S; f] to [n_S + (S − c) × f; f].
   Eigen::Matrix<double, 6, 12> Abase = Eigen::Matrix<double, 6, 12>::Zero();
