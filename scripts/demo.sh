@@ -6,7 +6,7 @@ jobs=${MECHSIM_JOBS:-2}
 scenario=${1:-$root/scenarios/rus6_tracking.yaml}
 "$root/scripts/setup-debian.sh"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
-cmake --build "$root/build" -j"$jobs"
+cmake --build "$root/build" --target mechsim_runtime -j"$jobs"  # the CLI and the plugins only
 mkdir -p "$root/out"
 results="$root/out/$(basename "${scenario%.yaml}").csv"
 "$root/build/bin/mechsim" run "$scenario" -o "$results"
