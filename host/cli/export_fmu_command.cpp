@@ -3,6 +3,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "mechsim/fmi/fmu_export.hpp"
+#include "mechsim/host/output_guard.hpp"
 #include "plugin_options.hpp"
 
 namespace mechsim::cli {
@@ -46,6 +47,7 @@ int exportFmuCommand(const std::vector<std::string>& argv) {
   options.output = *output;
   options.binaryFolder = MECHSIM_FMU_BINARY_DIR;
   const host::PluginRegistry plugins = loadPlugins(path);
+  host::refuseOutputOverInputs("-o", options.output, host::inputFiles(plugins));
   const fmi::ExportResult result = fmi::exportFmu(plugins, options);
   std::cerr << "mechsim export-fmu: " << options.kind << " -> " << options.output.string() << " (FMI "
             << options.fmiVersion << ".0 Co-Simulation, model identifier " << result.modelIdentifier << ", "

@@ -6,6 +6,7 @@
 #include "mechsim/host/csv_writer.hpp"
 #include "mechsim/host/diagram.hpp"
 #include "mechsim/host/master.hpp"
+#include "mechsim/host/output_guard.hpp"
 #include "mechsim/host/scenario.hpp"
 #include "mechsim/host/solver_summary.hpp"
 #include "plugin_options.hpp"
@@ -65,6 +66,7 @@ int runCommand(const std::vector<std::string>& argv) {
 
   std::filesystem::path results = output ? *output : scenario.output;
   if (results.empty()) results = std::filesystem::path(file).stem().string() + ".csv";
+  host::refuseOutputOverInputs("output", results, host::inputFiles(scenario, plugins));
   host::CsvWriter csv(results);
   options.progress = progressBar();
   options.warning = [](const std::string& w) { std::cerr << "mechsim run: warning: " << w << "\n"; };

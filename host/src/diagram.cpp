@@ -208,8 +208,7 @@ class Builder {
 
   // Kind fmu: the file is relative to the scenario file's folder.
   std::shared_ptr<Component> importFmu(const ComponentSpec& spec) {
-    const std::filesystem::path file =
-        spec.file.is_absolute() ? spec.file : scenario_.file.parent_path() / spec.file;
+    const std::filesystem::path file = fmuFile(scenario_, spec);
     try {
       fmi::ImportedFmu fmu = fmi::importFmu(file, spec.name, log_);
       ignored_[spec.name] = std::move(fmu.description.ignored);

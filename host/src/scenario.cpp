@@ -304,4 +304,8 @@ void applyOverride(Scenario& scenario, const std::string& assignment) {
   throw HostError(where + ": no component '" + component + "' in " + scenario.file.string());
 }
 
+std::filesystem::path fmuFile(const Scenario& scenario, const ComponentSpec& component) {
+  return component.file.is_absolute() ? component.file : scenario.file.parent_path() / component.file;
+}
+
 }  // namespace mechsim::host

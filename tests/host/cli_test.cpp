@@ -78,6 +78,32 @@ TEST(Cli, SetOverridesAParameter) {
   EXPECT_THAT(bad.output, HasSubstr("--set nobody.k=1: no component 'nobody'"));
 }
 
+TEST(Cli, OutputNeverOverwritesTheScenarioOrAPlugin) {
+  // The same file by device and inode: the name itself, a hard link and a symbolic link. The plugin
+  // is a copy, so that a failure of this test cannot destroy the fixture.
+  const fs::path dir = scratchDir();
+  const fs::path scenario = writeFile(dir / "s.yaml", kScenario);
+  fs::create_directories(dir / "plugins");
+  const fs::path plugin = dir / "plugins" / kFixturePlugin.filename();
+  fs::copy_file(kFixturePlugin, plugin);
+  fs::create_hard_link(scenario, dir / "hard.csv");
+  fs::create_symlink(plugin, dir / "soft.csv");
+  const std::string plugins = " --plugin-path '" + (dir / "plugins").string() + "'";
+  for (const auto& [output, role] : {std::pair<std::string, std::string>{"s.yaml", "is the scenario"},
+                                     {"hard.csv", "is the scenario"},
+                                     {"soft.csv", "is plugin 'host_fixture'"}}) {
+    const CommandResult r = runMechsim("run '" + scenario.string() + "' -o '" + (dir / output).string() + "'" + plugins);
+    EXPECT_EQ(r.exitCode, 1) << output;
+    EXPECT_THAT(r.output, HasSubstr("output '" + (dir / output).string() + "' " + role)) << r.output;
+  }
+  EXPECT_EQ(readFile(scenario), kScenario);
+  EXPECT_EQ(fs::file_size(plugin), fs::file_size(kFixturePlugin));
+  const CommandResult fmu = runMechsim("export-fmu fixture.gain -o '" + (dir / "soft.csv").string() + "'" + plugins);
+  EXPECT_EQ(fmu.exitCode, 1);
+  EXPECT_THAT(fmu.output, HasSubstr("is plugin 'host_fixture'")) << fmu.output;
+  EXPECT_EQ(fs::file_size(plugin), fs::file_size(kFixturePlugin));
+}
+
 TEST(Cli, InvalidScenarioExitsWithOneNamingFileAndLine) {
   const fs::path dir = scratchDir();
   const fs::path scenario = writeFile(dir / "bad.yaml",

@@ -66,6 +66,9 @@ Scenario loadScenario(const std::filesystem::path& file);
 // `fileName` is only used in messages.
 Scenario parseScenario(const std::string& text, const std::string& fileName);
 
+// The FMU of a `kind: fmu` component: its `file`, relative to the scenario file's folder.
+std::filesystem::path fmuFile(const Scenario& scenario, const ComponentSpec& component);
+
 // Applies `--set comp.param=value` (value in SI, or degrees for a `_deg` key). Throws HostError.
 void applyOverride(Scenario& scenario, const std::string& assignment);
 // Applies `--stop T`: ends the run at T s instead of experiment.stop (e.g. a quick look at a long
