@@ -24,30 +24,50 @@ target_compile_definitions(fmi_tests PRIVATE
   MECHSIM_SLIDER_CRANK_PLUGIN="$<TARGET_FILE:mechsim_plugin_conformance_fixture_correct>")
 
 # An independent exporter: the hand-written FMU of lag_gain/ (plain C, no mechsim or FMI header),
-# FMI 3.0 and 2.0, zipped by CMake into build/tests/fmi/lag_gain3.fmu and lag_gain2.fmu.
-foreach(version 3 2)
+# FMI 3.0 and 2.0, zipped by CMake into build/tests/fmi/lag_gain3.fmu and lag_gain2.fmu. With a
+# FAULT (lag_gain_faults.h), a variant with that one defect for the conformance kit's tests:
+# build/tests/fmi/faulty/lag_gain3_<fault>.fmu.
+function(lag_gain_fmu version fault)
   if(version EQUAL 3)
     set(platform x86_64-linux)
   else()
     set(platform linux64)
   endif()
-  set(stage ${CMAKE_CURRENT_BINARY_DIR}/lag_gain${version})
-  set(fmu ${CMAKE_CURRENT_BINARY_DIR}/lag_gain${version}.fmu)
-  add_library(lag_gain_fmi${version} MODULE lag_gain/lag_gain_fmi${version}.c)
-  set_target_properties(lag_gain_fmi${version} PROPERTIES PREFIX "" OUTPUT_NAME lag_gain
+  if(fault)
+    string(TOLOWER ${fault} name)
+    set(name lag_gain${version}_${name})
+    set(fmu ${CMAKE_CURRENT_BINARY_DIR}/faulty/${name}.fmu)
+  else()
+    set(name lag_gain${version})
+    set(fmu ${CMAKE_CURRENT_BINARY_DIR}/${name}.fmu)
+  endif()
+  set(stage ${CMAKE_CURRENT_BINARY_DIR}/stage/${name})
+  add_library(${name}_binary MODULE lag_gain/lag_gain_fmi${version}.c lag_gain/lag_gain_unsupported${version}.c)
+  set_target_properties(${name}_binary PROPERTIES PREFIX "" OUTPUT_NAME lag_gain
     C_STANDARD 99 C_STANDARD_REQUIRED ON C_VISIBILITY_PRESET hidden
     LIBRARY_OUTPUT_DIRECTORY ${stage}/binaries/${platform})
-  target_compile_options(lag_gain_fmi${version} PRIVATE -Wall -Wextra $<$<BOOL:${MECHSIM_WERROR}>:-Werror>)
-  target_link_libraries(lag_gain_fmi${version} PRIVATE m)
+  target_compile_options(${name}_binary PRIVATE -Wall -Wextra $<$<BOOL:${MECHSIM_WERROR}>:-Werror>)
+  set_source_files_properties(lag_gain/lag_gain_unsupported${version}.c PROPERTIES COMPILE_OPTIONS -Wno-unused-parameter)
+  if(fault)
+    target_compile_definitions(${name}_binary PRIVATE LAG_GAIN_FAULT=LAG_GAIN_FAULT_${fault})
+  endif()
+  target_link_libraries(${name}_binary PRIVATE m)
   add_custom_command(OUTPUT ${fmu}
     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/lag_gain/modelDescription${version}.xml
             ${stage}/modelDescription.xml
     COMMAND ${CMAKE_COMMAND} -E rm -f ${fmu}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/faulty
     COMMAND ${CMAKE_COMMAND} -E tar cf ${fmu} --format=zip modelDescription.xml binaries
     WORKING_DIRECTORY ${stage}
-    DEPENDS lag_gain_fmi${version} ${CMAKE_CURRENT_SOURCE_DIR}/lag_gain/modelDescription${version}.xml
-    COMMENT "Zipping the hand-written FMU lag_gain${version}.fmu")
-  add_custom_target(lag_gain_fmu${version} DEPENDS ${fmu})
+    DEPENDS ${name}_binary ${CMAKE_CURRENT_SOURCE_DIR}/lag_gain/modelDescription${version}.xml
+    COMMENT "Zipping the hand-written FMU ${name}.fmu")
+  add_custom_target(${name}_fmu DEPENDS ${fmu})
+endfunction()
+lag_gain_fmu(3 "")
+lag_gain_fmu(2 "")
+set(LAG_GAIN_FAULTS MISSING_FUNCTION ANY_TOKEN TERMINATE_ANYTIME ACCEPT_NAN LOSSY_STATE FIXED_STEP)
+foreach(fault ${LAG_GAIN_FAULTS})
+  lag_gain_fmu(3 ${fault})
 endforeach()
 
 # FMU import: the hand-written FMUs in scenarios with mechsim plugins, broken FMUs, `describe`; and the
@@ -58,7 +78,7 @@ set(MECHSIM_REFERENCE_FMUS "" CACHE PATH
 mechsim_add_gtest(NAME fmi_import_tests SOURCES fmi_import_test.cpp fmi_broken_fmu_test.cpp fmi_round_trip_test.cpp
   fmi_reference_fmus_test.cpp
   LINK mechsim::host PkgConfig::LIBZIP)
-add_dependencies(fmi_import_tests mechsim lag_gain_fmu3 lag_gain_fmu2 mechsim_fmu3 mechsim_fmu2)
+add_dependencies(fmi_import_tests mechsim lag_gain3_fmu lag_gain2_fmu mechsim_fmu3 mechsim_fmu2)
 foreach(plugin blocks rus6 rrrur3 humanoid)
   if(TARGET mechsim_plugin_${plugin})
     add_dependencies(fmi_import_tests mechsim_plugin_${plugin})
@@ -70,3 +90,26 @@ target_compile_definitions(fmi_import_tests PRIVATE
   MECHSIM_LAG_GAIN_FMU3="${CMAKE_CURRENT_BINARY_DIR}/lag_gain3.fmu"
   MECHSIM_LAG_GAIN_FMU2="${CMAKE_CURRENT_BINARY_DIR}/lag_gain2.fmu"
   MECHSIM_REFERENCE_FMUS="${MECHSIM_REFERENCE_FMUS}")
+
+# The conformance kit's FMU checks (tests/conformance/kit, fmu_runner.hpp): the good FMUs (both
+# hand-written ones, exported ones) pass every check; each broken FMU, a faulty variant of lag_gain/
+# or one edited in the test, fails exactly the check meant for its defect.
+mechsim_add_gtest(NAME fmi_conformance_tests SOURCES fmi_conformance_test.cpp
+  LINK mechsim::conformance_fmu mechsim::host mechsim_fmi_common PkgConfig::LIBZIP)
+add_dependencies(fmi_conformance_tests mechsim mechsim_conformance_runner lag_gain3_fmu lag_gain2_fmu mechsim_fmu3
+  mechsim_fmu2)
+foreach(fault ${LAG_GAIN_FAULTS})
+  string(TOLOWER ${fault} name)
+  add_dependencies(fmi_conformance_tests lag_gain3_${name}_fmu)
+endforeach()
+foreach(plugin blocks rus6)
+  if(TARGET mechsim_plugin_${plugin})
+    add_dependencies(fmi_conformance_tests mechsim_plugin_${plugin})
+  endif()
+endforeach()
+target_compile_definitions(fmi_conformance_tests PRIVATE
+  MECHSIM_BINARY="$<TARGET_FILE:mechsim>"
+  MECHSIM_CONFORMANCE_RUNNER="$<TARGET_FILE:mechsim_conformance_runner>"
+  MECHSIM_LAG_GAIN_FMU3="${CMAKE_CURRENT_BINARY_DIR}/lag_gain3.fmu"
+  MECHSIM_LAG_GAIN_FMU2="${CMAKE_CURRENT_BINARY_DIR}/lag_gain2.fmu"
+  MECHSIM_FAULTY_FMU_DIR="${CMAKE_CURRENT_BINARY_DIR}/faulty")

@@ -6,6 +6,7 @@
 
 #include "fmi_test_support.hpp"
 #include "mechsim/fmi/fmu_export.hpp"
+#include "mechsim/fmi/function_names.hpp"
 #include "mechsim/fmi/si_units.hpp"
 
 namespace mechsim::fmi::test {
@@ -195,25 +196,8 @@ TEST(FmiExport, BinaryNeedsOnlyTheRuntimeAndExportsOnlyFmiFunctions) {
   std::set<std::string> exported;
   std::istringstream lines(nm.output);
   for (std::string line; std::getline(lines, line);) exported.insert(line.substr(line.rfind(' ') + 1));
-  // The function list of FMI 3.0 §2.2 (all interface types).
-  std::set<std::string> standard;
-  for (const char* f :
-       {"GetVersion", "SetDebugLogging", "InstantiateModelExchange", "InstantiateCoSimulation",
-        "InstantiateScheduledExecution", "FreeInstance", "EnterInitializationMode", "ExitInitializationMode",
-        "EnterEventMode", "Terminate", "Reset", "GetFloat32", "GetFloat64", "GetInt8", "GetUInt8", "GetInt16",
-        "GetUInt16", "GetInt32", "GetUInt32", "GetInt64", "GetUInt64", "GetBoolean", "GetString", "GetBinary",
-        "GetClock", "SetFloat32", "SetFloat64", "SetInt8", "SetUInt8", "SetInt16", "SetUInt16", "SetInt32",
-        "SetUInt32", "SetInt64", "SetUInt64", "SetBoolean", "SetString", "SetBinary", "SetClock",
-        "GetNumberOfVariableDependencies", "GetVariableDependencies", "GetFMUState", "SetFMUState", "FreeFMUState",
-        "SerializedFMUStateSize", "SerializeFMUState", "DeserializeFMUState", "GetDirectionalDerivative",
-        "GetAdjointDerivative", "EnterConfigurationMode", "ExitConfigurationMode", "GetIntervalDecimal",
-        "GetIntervalFraction", "GetShiftDecimal", "GetShiftFraction", "SetIntervalDecimal", "SetIntervalFraction",
-        "SetShiftDecimal", "SetShiftFraction", "EvaluateDiscreteStates", "UpdateDiscreteStates",
-        "EnterContinuousTimeMode", "CompletedIntegratorStep", "SetTime", "SetContinuousStates",
-        "GetContinuousStateDerivatives", "GetEventIndicators", "GetContinuousStates", "GetNominalsOfContinuousStates",
-        "GetNumberOfEventIndicators", "GetNumberOfContinuousStates", "EnterStepMode", "GetOutputDerivatives",
-        "DoStep", "ActivateModelPartition"})
-    standard.insert(std::string("fmi3") + f);
+  const auto& list = requiredFunctions(3);  // FMI 3.0 §2.2, all interface types
+  const std::set<std::string> standard(list.begin(), list.end());
   EXPECT_EQ(exported, standard);
 }
 
@@ -223,15 +207,8 @@ TEST(FmiExport, Fmi2BinaryExportsTheCommonAndCoSimulationFunctions) {
   std::set<std::string> exported;
   std::istringstream lines(nm.output);
   for (std::string line; std::getline(lines, line);) exported.insert(line.substr(line.rfind(' ') + 1));
-  std::set<std::string> standard;
-  for (const char* f :
-       {"GetTypesPlatform", "GetVersion", "SetDebugLogging", "Instantiate", "FreeInstance", "SetupExperiment",
-        "EnterInitializationMode", "ExitInitializationMode", "Terminate", "Reset", "GetReal", "GetInteger",
-        "GetBoolean", "GetString", "SetReal", "SetInteger", "SetBoolean", "SetString", "GetFMUstate", "SetFMUstate",
-        "FreeFMUstate", "SerializedFMUstateSize", "SerializeFMUstate", "DeSerializeFMUstate",
-        "GetDirectionalDerivative", "SetRealInputDerivatives", "GetRealOutputDerivatives", "DoStep", "CancelStep",
-        "GetStatus", "GetRealStatus", "GetIntegerStatus", "GetBooleanStatus", "GetStringStatus"})
-    standard.insert(std::string("fmi2") + f);
+  const auto& list = requiredFunctions(2);
+  const std::set<std::string> standard(list.begin(), list.end());
   EXPECT_EQ(exported, standard);
 }
 

@@ -41,7 +41,7 @@ TEST_P(LagGain, VariablesDependenciesAndIgnoredTypesComeFromTheModelDescription)
   EXPECT_TRUE(i.hasBinary);
   EXPECT_EQ(i.binary, std::string("binaries/") + (version() == 3 ? "x86_64-linux" : "linux64") + "/lag_gain.so");
   EXPECT_TRUE(d.canHandleVariableStepSize);
-  EXPECT_FALSE(d.info.canGetAndSetState);
+  EXPECT_TRUE(d.info.canGetAndSetState);
   // time (independent) is left out; steps (an integer) is ignored, with its type.
   std::vector<std::string> names;
   for (const auto& v : d.info.variables) names.push_back(v.name);
@@ -290,9 +290,11 @@ TEST_P(LagGain, CallsOutOfOrderAreRefusedBeforeTheyReachTheFmu) {
   EXPECT_EQ(c.lastMessage(), "setReal: 'u' = NaN refused: not finite");
   ASSERT_EQ(c.enterInitialization(1e-8, 0.0, 1.0), Status::ok);
   EXPECT_EQ(c.lastMessage(), "");
-  ASSERT_EQ(c.exitInitialization(), Status::ok);
   ComponentState state;
-  EXPECT_EQ(c.saveState(state), Status::error);  // canGetAndSetFMUState is false
+  EXPECT_EQ(c.saveState(state), Status::error);  // only in step mode
+  EXPECT_NE(c.lastMessage().find("saveState is not allowed in phase initialization mode"), std::string::npos)
+      << c.lastMessage();
+  ASSERT_EQ(c.exitInitialization(), Status::ok);
   ASSERT_EQ(c.doStep(0.0, 0.001), Status::ok);
   ASSERT_EQ(c.terminate(), Status::ok);
   EXPECT_EQ(c.doStep(0.001, 0.001), Status::error);
@@ -308,7 +310,7 @@ TEST(FmiDescribeFmu, PrintsVariablesCapabilitiesAndIgnoredVariables) {
   for (const char* expected :
        {": FMI 3.0 Co-Simulation FMU, model lag_gain: first-order lag", "instantiation token {a5e0c1d2-lag-gain-fmi3}",
         "binary binaries/x86_64-linux/lag_gain.so: present (binaries/ holds: x86_64-linux)",
-        "variable step size: yes, get/set FMU state: no", "ref  name  causality  variability", "g     output",
+        "variable step size: yes, get/set FMU state: yes", "ref  name  causality  variability", "g     output",
         "u, v", "steps  Int32  the host exchanges only Float64 variables"})
     EXPECT_NE(r.output.find(expected), std::string::npos) << expected << "\n" << r.output;
   const CommandResult bad = runMechsim("describe /nonexistent.fmu");

@@ -72,6 +72,7 @@ Status FmuComponent::outcome(const char* function, int fmiStatus) noexcept {
 }
 
 bool FmuComponent::finite(const ValueRef* refs, std::size_t count, const double* values) noexcept {
+  if (!context_.guardCalls) return true;
   for (std::size_t k = 0; k < count; ++k) {
     if (std::isfinite(values[k])) continue;
     try {

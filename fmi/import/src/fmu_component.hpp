@@ -26,6 +26,7 @@ class FmuComponent : public Component {
     std::string fmu;  // the file, for messages
     std::string instanceName;
     FmuLog log;
+    bool guardCalls = true;  // ImportOptions::guardCalls
   };
 
   const ComponentInfo& info() const noexcept override { return description_.info; }
@@ -49,9 +50,10 @@ class FmuComponent : public Component {
   const Context& context() const noexcept { return context_; }
   const FmuDescription& description() const noexcept { return description_; }
 
-  // True if the phase is one of `allowed`; otherwise the message names the call and the phase.
+  // True if the phase is one of `allowed` (or calls are not guarded); otherwise the message names the
+  // call and the phase.
   bool admit(const char* call, unsigned allowed) noexcept {
-    if ((phase_ & allowed) != 0) return true;
+    if ((phase_ & allowed) != 0 || !context_.guardCalls) return true;
     outOfOrder(call);
     return false;
   }
@@ -65,7 +67,8 @@ class FmuComponent : public Component {
     return outcome(function, fmiStatus);
   }
   Status refuse(const std::string& message) noexcept;
-  // NaN and Inf are refused before they reach the FMU, as the Component contract requires.
+  // NaN and Inf are refused before they reach the FMU, as the Component contract requires (unless
+  // calls are not guarded).
   bool finite(const ValueRef* refs, std::size_t count, const double* values) noexcept;
   // The message to throw when instantiation returned NULL.
   std::string instantiationFailed(const char* function) const;

@@ -41,7 +41,8 @@ std::vector<std::string> platforms(const fs::path& folder) {
 
 }  // namespace
 
-ImportedFmu importFmu(const fs::path& fmu, const std::string& instanceName, const FmuLog& log) {
+ImportedFmu importFmu(const fs::path& fmu, const std::string& instanceName, const FmuLog& log,
+                      const ImportOptions& options) {
   Unzipped u = unzip(fmu);
   const std::string self = "FMU '" + fmu.string() + "'";
   std::error_code ec;
@@ -52,9 +53,10 @@ ImportedFmu importFmu(const fs::path& fmu, const std::string& instanceName, cons
                    (found.empty() ? "nothing" : found) + ")");
   }
   SharedObject binary((u.folder.path() / u.binary).string(), self + ": binary " + u.binary);
-  FmuComponent::Context context{fmu.string(), instanceName, log};
+  FmuComponent::Context context{fmu.string(), instanceName, log, options.guardCalls};
   ImportedFmu result;
   result.description = u.description;
+  if (!options.instantiationToken.empty()) u.description.instantiationToken = options.instantiationToken;
   result.component = u.description.fmiVersion == 3
                          ? makeFmu3Component(std::move(context), std::move(u.description), std::move(u.folder), std::move(binary))
                          : makeFmu2Component(std::move(context), std::move(u.description), std::move(u.folder), std::move(binary));

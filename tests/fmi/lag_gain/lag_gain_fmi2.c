@@ -1,7 +1,7 @@
 /* The FMI 2.0 Co-Simulation variant of the hand-written test FMU (lag_gain_model.h). It declares the
- * FMI types it uses itself, from the standard's documented signatures, and exports the functions a
- * Co-Simulation importer calls, fmi2GetBooleanStatus among them, plus fmi2GetInteger (a complete FMU
- * exports the whole list). */
+ * FMI types it uses itself, from the standard's documented signatures. This file has the functions
+ * the FMU supports; lag_gain_unsupported2.c the rest of the common and Co-Simulation functions,
+ * which log and return an error. */
 #include <stddef.h>
 
 #include "lag_gain_model.h"
@@ -60,26 +60,34 @@ EXPORT int fmi2SetupExperiment(void* instance, int toleranceDefined, double tole
                                int stopTimeDefined, double stopTime) {
   Model* m = (Model*)instance;
   (void)toleranceDefined, (void)tolerance, (void)stopTimeDefined, (void)stopTime;
-  if (m->phase != INSTANTIATED) return model_fail(m, "fmi2SetupExperiment: not instantiated");
-  m->value[VR_TIME] = startTime;
+  if (m->s.phase != INSTANTIATED) return model_fail(m, "fmi2SetupExperiment: not instantiated");
+  m->s.value[VR_TIME] = startTime;
   return OK;
 }
 
 EXPORT int fmi2EnterInitializationMode(void* instance) {
   Model* m = (Model*)instance;
-  if (m->phase != INSTANTIATED) return model_fail(m, "fmi2EnterInitializationMode: not instantiated");
-  m->phase = INITIALIZATION;
+  if (m->s.phase != INSTANTIATED) return model_fail(m, "fmi2EnterInitializationMode: not instantiated");
+  m->s.phase = INITIALIZATION;
   return OK;
 }
 
 EXPORT int fmi2ExitInitializationMode(void* instance) {
   Model* m = (Model*)instance;
-  if (m->phase != INITIALIZATION) return model_fail(m, "fmi2ExitInitializationMode: not in initialization mode");
+  if (m->s.phase != INITIALIZATION) return model_fail(m, "fmi2ExitInitializationMode: not in initialization mode");
   return model_exit_initialization(m);
 }
 
-EXPORT int fmi2Terminate(void* instance) {
-  ((Model*)instance)->phase = TERMINATED;
+EXPORT int fmi2Terminate(void* instance) { return model_terminate((Model*)instance); }
+
+EXPORT int fmi2Reset(void* instance) {
+  model_reset((Model*)instance);
+  return OK;
+}
+
+/* Every message is logged whatever the categories: the importer filters. */
+EXPORT int fmi2SetDebugLogging(void* instance, int loggingOn, size_t nCategories, const char* const categories[]) {
+  (void)instance, (void)loggingOn, (void)nCategories, (void)categories;
   return OK;
 }
 
@@ -101,7 +109,7 @@ EXPORT int fmi2GetInteger(void* instance, const unsigned vr[], size_t nvr, int v
   size_t k;
   for (k = 0; k < nvr; ++k) {
     if (vr[k] != VR_STEPS) return model_fail((Model*)instance, "fmi2GetInteger: no Integer variable with this value reference");
-    values[k] = ((Model*)instance)->steps;
+    values[k] = ((Model*)instance)->s.steps;
   }
   return OK;
 }
@@ -116,4 +124,51 @@ EXPORT int fmi2GetBooleanStatus(void* instance, int kind, int* value) {
   if (kind != 3) return model_fail((Model*)instance, "fmi2GetBooleanStatus: only fmi2Terminated is provided");
   *value = 0;
   return OK;
+}
+
+EXPORT int fmi2GetFMUstate(void* instance, void** state) {
+  if (*state == NULL) *state = malloc(sizeof(ModelState));
+  if (*state == NULL) return model_fail((Model*)instance, "fmi2GetFMUstate: out of memory");
+  model_save((Model*)instance, (ModelState*)*state);
+  return OK;
+}
+
+EXPORT int fmi2SetFMUstate(void* instance, void* state) {
+  if (state == NULL) return model_fail((Model*)instance, "fmi2SetFMUstate: no state");
+  model_load((Model*)instance, (const ModelState*)state);
+  return OK;
+}
+
+EXPORT int fmi2FreeFMUstate(void* instance, void** state) {
+  (void)instance;
+  free(*state);
+  *state = NULL;
+  return OK;
+}
+
+EXPORT int fmi2SerializedFMUstateSize(void* instance, void* state, size_t* size) {
+  (void)instance, (void)state;
+  *size = sizeof(ModelState);
+  return OK;
+}
+
+EXPORT int fmi2SerializeFMUstate(void* instance, void* state, char bytes[], size_t size) {
+  if (size != sizeof(ModelState)) return model_fail((Model*)instance, "fmi2SerializeFMUstate: wrong size");
+  memcpy(bytes, state, size);
+  return OK;
+}
+
+EXPORT int fmi2DeSerializeFMUstate(void* instance, const char bytes[], size_t size, void** state) {
+  if (size != sizeof(ModelState)) return model_fail((Model*)instance, "fmi2DeSerializeFMUstate: wrong size");
+  *state = malloc(size);
+  if (*state == NULL) return model_fail((Model*)instance, "fmi2DeSerializeFMUstate: out of memory");
+  memcpy(*state, bytes, size);
+  return OK;
+}
+
+/* For lag_gain_unsupported2.c: logs that `function` is not supported, returns an error. */
+int lag_gain_unsupported(void* instance, const char* function) {
+  char text[160];
+  snprintf(text, sizeof text, "%s: not supported by this FMU (Real variables and one Integer output)", function);
+  return model_fail((Model*)instance, text);
 }

@@ -12,13 +12,15 @@ namespace mechsim::conformance {
 
 namespace {
 
-void usage(std::ostream& out) {
-  out << "usage: mechsim conformance PLUGIN [--kind KIND]... [--no-mechanism] [--junit FILE]\n"
+void usage(std::ostream& out, const FmuRunner& fmu) {
+  out << "usage: mechsim conformance PLUGIN|FILE.fmu [--kind KIND]... [--no-mechanism] [--junit FILE]\n"
          "                           [--no-fork] [--timeout SECONDS]\n"
          "\n"
-         "Checks a plugin against the mechsim contracts, one line per check.\n"
+         "Checks a plugin against the mechsim contracts, or an FMU against the FMI standard and the\n"
+         "component contract, one line per check.\n"
          "  PLUGIN           a plugin file, or the name of a plugin on the search path\n"
          "                   (MECHSIM_PLUGIN_PATH, then the build's plugin folder)\n"
+         "  FILE.fmu         an FMI 3.0 or 2.0 Co-Simulation FMU\n"
          "  --kind KIND      check only this component kind (repeatable); implies --no-mechanism\n"
          "  --no-mechanism   skip the mechanism checks\n"
          "  --junit FILE     also write the results as JUnit XML\n"
@@ -28,6 +30,15 @@ void usage(std::ostream& out) {
          "\nChecks:";
   for (const auto& name : checkNames()) out << ' ' << name;
   out << '\n';
+  if (fmu.run) {
+    out << "FMU checks:";
+    for (const auto& name : fmu.checks) out << ' ' << name;
+    out << '\n';
+  }
+}
+
+bool isFmuFile(const std::string& name) {
+  return name.size() > 4 && name.compare(name.size() - 4, 4, ".fmu") == 0;
 }
 
 // A file path as given, or the file of the plugin named `name` on the search path ("" if none).
@@ -41,7 +52,7 @@ std::string resolvePlugin(const std::string& name) {
 
 }  // namespace
 
-int runCli(const std::vector<std::string>& args, std::ostream& out) {
+int runCli(const std::vector<std::string>& args, std::ostream& out, const FmuRunner& fmu) {
   RunOptions options;
   std::string plugin, junit;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -52,7 +63,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out) {
       return nullptr;
     };
     if (a == "--help" || a == "-h") {
-      usage(out);
+      usage(out, fmu);
       return 0;
     } else if (a == "--kind") {
       const std::string* v = value("--kind");
@@ -87,21 +98,36 @@ int runCli(const std::vector<std::string>& args, std::ostream& out) {
     }
   }
   if (plugin.empty()) {
-    usage(out);
+    usage(out, fmu);
     return 2;
   }
-  const std::string file = resolvePlugin(plugin);
+  const bool isFmu = isFmuFile(plugin);
+  if (isFmu && !fmu.run) {
+    out << "mechsim conformance: '" << plugin << "' is an FMU, but this program has no FMU checks\n";
+    return 2;
+  }
+  if (isFmu && (!options.kinds.empty() || !options.mechanism)) {
+    out << "mechsim conformance: --kind and --no-mechanism apply to plugins, not to the FMU '" << plugin << "'\n";
+    return 2;
+  }
+  std::error_code ec;
+  if (isFmu && !std::filesystem::is_regular_file(plugin, ec)) {
+    out << "mechsim conformance: no FMU file '" << plugin << "'\n";
+    return 2;
+  }
+  const std::string file = isFmu ? plugin : resolvePlugin(plugin);
   if (file.empty()) {
     out << "mechsim conformance: '" << plugin << "' is neither a file nor a plugin on the search path\n";
     return 2;
   }
 
   out << "mechsim conformance: " << file << "\n";
-  const Report report = runPlugin(file, options, [&out](const CheckResult& r) {
+  const ResultSink print = [&out](const CheckResult& r) {
     out << toString(r.finding.verdict) << "  " << std::left << std::setw(26) << r.check << " [" << r.subject << "]  "
         << r.finding.message << "\n";
     out.flush();
-  });
+  };
+  const Report report = isFmu ? fmu.run(file, options, print) : runPlugin(file, options, print);
   for (const auto& kind : options.kinds) {
     bool found = false;
     for (const auto& r : report.results) found = found || r.subject == kind;

@@ -2,7 +2,9 @@
 #include <iostream>
 
 #include "mechsim/conformance/cli.hpp"
+#include "mechsim/conformance/fmu_runner.hpp"
 
 int main(int argc, char** argv) {
-  return mechsim::conformance::runCli(std::vector<std::string>(argv + 1, argv + argc), std::cout);
+  using namespace mechsim::conformance;
+  return runCli(std::vector<std::string>(argv + 1, argv + argc), std::cout, fmuRunner());
 }

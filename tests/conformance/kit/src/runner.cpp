@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
-#include <chrono>
-#include <map>
 
 #include "mechsim/conformance/component_checks.hpp"
 #include "mechsim/conformance/mechanism_checks.hpp"
 #include "mechsim/host/plugin_loader.hpp"
+#include "session.hpp"
 
 namespace mechsim::conformance {
 
@@ -29,6 +28,7 @@ const std::vector<Check>& componentChecks() {
       {"component.independence", {"component.run"}},
       {"component.threads", {"component.independence"}},
       {"component.invalid_values", {"component.run"}},
+      {"component.feedthrough", {"component.run"}},
       {"component.step_size", {"component.run"}},
   };
   return checks;
@@ -57,6 +57,7 @@ Finding runComponentCheck(const std::string& name, const ComponentFactory& make,
   if (name == "component.independence") return checkIndependence(make);
   if (name == "component.threads") return checkThreads(make);
   if (name == "component.invalid_values") return checkInvalidValues(make);
+  if (name == "component.feedthrough") return checkFeedthrough(make);
   return checkStepSize(make);
 }
 
@@ -112,40 +113,6 @@ Finding checkDescriptor(const std::string& file) {
                 std::to_string(d.abiMinor) + ", kinds: " + (kinds.empty() ? "none" : kinds) +
                 (d.createMechanism ? "; mechanism" : ""));
 }
-
-class Session {
- public:
-  Session(Report& report, const RunOptions& options, const ResultSink& sink)
-      : report_(report), options_(options), sink_(sink) {}
-
-  // Runs `body` unless a prerequisite on `subject` did not pass.
-  bool run(const std::string& check, const std::string& subject, const std::vector<std::string>& prerequisites,
-           const std::function<Finding()>& body) {
-    CheckResult r{check, subject, {}, 0.0};
-    for (const auto& p : prerequisites) {
-      const auto it = verdicts_.find({p, subject});
-      if (it == verdicts_.end() || it->second != Verdict::passed) {
-        r.finding = skipped("prerequisite " + p + (it == verdicts_.end() ? " did not run" : " did not pass"));
-        break;
-      }
-    }
-    if (r.finding.message.empty()) {
-      const auto start = std::chrono::steady_clock::now();
-      r.finding = runIsolated(body, options_.isolation);
-      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    }
-    verdicts_[{check, subject}] = r.finding.verdict;
-    report_.results.push_back(r);
-    if (sink_) sink_(r);
-    return r.finding.verdict == Verdict::passed;
-  }
-
- private:
-  Report& report_;
-  const RunOptions& options_;
-  const ResultSink& sink_;
-  std::map<std::pair<std::string, std::string>, Verdict> verdicts_;
-};
 
 }  // namespace
 

@@ -25,6 +25,16 @@ struct FmuLogMessage {
 // Where logger messages go. Called on whichever thread steps the instance: it must be thread-safe.
 using FmuLog = std::function<void(const FmuLogMessage&)>;
 
+// How an FMU is imported. The defaults are the host's; the conformance kit (tests/conformance/kit)
+// changes them to see what the FMU itself does.
+struct ImportOptions {
+  // false: every call goes to the FMU as it is, also one the FMI state machine forbids or a NaN value,
+  // so that the FMU's own refusal is seen instead of the host's.
+  bool guardCalls = true;
+  // Instantiate with this token instead of modelDescription.xml's (empty: the XML's).
+  std::string instantiationToken;
+};
+
 struct ImportedFmu {
   std::shared_ptr<Component> component;  // instantiated; parameters and inputs at their start values
   FmuDescription description;
@@ -34,7 +44,8 @@ struct ImportedFmu {
 // (category "mechsim"). Throws FmuError naming the file and the element: not a zip, no modelDescription.xml, malformed XML,
 // an unsupported FMI version or interface type, no binary for this platform, a missing function, a
 // version the binary disagrees with, instantiation returning NULL (with what the FMU logged).
-ImportedFmu importFmu(const std::filesystem::path& fmu, const std::string& instanceName, const FmuLog& log = {});
+ImportedFmu importFmu(const std::filesystem::path& fmu, const std::string& instanceName, const FmuLog& log = {},
+                      const ImportOptions& options = {});
 
 // modelDescription.xml and which binaries an FMU holds, without loading any (`mechsim describe`).
 struct FmuInspection {

@@ -36,6 +36,9 @@ Finding checkThreads(const ComponentFactory& make);
 // component.invalid_values: NaN/±Inf parameters and inputs are refused with an error status; absurd
 // parameter values (0, ±1e30) give an error status or finite outputs, never non-finite ones.
 Finding checkInvalidValues(const ComponentFactory& make);
+// component.feedthrough: setting an input between steps changes no output that does not declare a
+// dependency on it (dependsOn), so the host's exchange order and algebraic-loop test can trust it.
+Finding checkFeedthrough(const ComponentFactory& make);
 // component.step_size: varying communication steps are accepted if canHandleVariableStepSize, and
 // otherwise a step size other than the first is refused with an error status.
 Finding checkStepSize(const ComponentFactory& make);
