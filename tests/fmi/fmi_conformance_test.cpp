@@ -72,8 +72,9 @@ TEST(FmiConformance, ExportedFmusPassEveryCheck) {
     ASSERT_EQ(e.exitCode, 0) << e.output;
     const Report r = check(fmu);
     expectAllPassed(r, fmi::inspectFmu(fmu).description.canHandleVariableStepSize);
-    if (kind == "controller.pd2")  // feedthrough: the controller's outputs depend on its inputs at once
+    if (kind == "controller.pd2") {  // feedthrough: the controller's outputs depend on its inputs at once
       EXPECT_NE(findingOf(r, "component.feedthrough").message.find("none moved"), std::string::npos) << summary(r);
+    }
   }
 }
 
@@ -112,7 +113,9 @@ TEST_F(FmiConformanceBroken, ArchiveEntryCompressedWithBzip2) {
   for (const auto& [name, data] : entries_) {
     const zip_int64_t i = zip_file_add(z, name.c_str(), zip_source_buffer(z, data.data(), data.size(), 0), 0);
     ASSERT_GE(i, 0) << name;
-    if (name == "modelDescription.xml") ASSERT_EQ(zip_set_file_compression(z, static_cast<zip_uint64_t>(i), ZIP_CM_BZIP2, 0), 0);
+    if (name == "modelDescription.xml") {
+      ASSERT_EQ(zip_set_file_compression(z, static_cast<zip_uint64_t>(i), ZIP_CM_BZIP2, 0), 0);
+    }
   }
   ASSERT_EQ(zip_close(z), 0);
   // libzip reads bzip2, so the importer and every other check still work: only the layout check fails.
@@ -168,6 +171,8 @@ struct FaultCase {
   std::string reason;  // part of its message
 };
 
+void PrintTo(const FaultCase& f, std::ostream* os) { *os << f.fault; }
+
 class FmiConformanceFaulty : public ::testing::TestWithParam<FaultCase> {};
 
 TEST_P(FmiConformanceFaulty, FailsExactlyItsCheck) {
@@ -186,7 +191,7 @@ INSTANTIATE_TEST_SUITE_P(
         FaultCase{"any_token", "fmu.token", "the binary instantiated with the wrong instantiationToken"},
         FaultCase{"terminate_anytime", "fmu.lifecycle", "Terminate in Instantiated returned ok instead of an error"},
         FaultCase{"accept_nan", "fmu.invalid_values", "Set of 'T' = nan in Instantiated returned ok instead of an error"},
-        FaultCase{"lossy_state", "component.determinism", "outputs right after restoreState differ from those at saveState"},
+        FaultCase{"lossy_state", "component.determinism", "after restoreState: doStep(0.0100"},
         FaultCase{"fixed_step", "component.step_size", "declares canHandleVariableStepSize but doStep"}),
     [](const ::testing::TestParamInfo<FaultCase>& info) { return info.param.fault; });
 

@@ -8,7 +8,7 @@
 #define LAG_GAIN_FAULT_ANY_TOKEN 2        /* any instantiation token is accepted */
 #define LAG_GAIN_FAULT_TERMINATE_ANYTIME 3 /* fmi3Terminate succeeds in every state */
 #define LAG_GAIN_FAULT_ACCEPT_NAN 4       /* NaN and Inf are set like any value */
-#define LAG_GAIN_FAULT_LOSSY_STATE 5      /* an FMU state does not keep the lag's output y */
+#define LAG_GAIN_FAULT_LOSSY_STATE 5      /* an FMU state does not keep the time */
 #define LAG_GAIN_FAULT_FIXED_STEP 6       /* declares a variable step, refuses a step size other than the first */
 
 #ifndef LAG_GAIN_FAULT

@@ -116,7 +116,7 @@ static int model_step(Model* m, double t, double h) {
 /* FMU states: a ModelState copied out of and into the model; serialized as its bytes. */
 static void model_save(const Model* m, ModelState* state) {
   *state = m->s;
-  if (LAG_GAIN_HAS_FAULT(LOSSY_STATE)) state->value[VR_Y] = 0.0;
+  if (LAG_GAIN_HAS_FAULT(LOSSY_STATE)) state->value[VR_TIME] = 0.0;
 }
 
 static void model_load(Model* m, const ModelState* state) { m->s = *state; }

@@ -40,7 +40,7 @@ bool safeName(const std::string& name) {
 
 Finding checkFmuArchive(const std::string& fmu) {
   int code = 0;
-  std::unique_ptr<zip_t, CloseArchive> archive(zip_open(fmu.c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &code));
+  std::unique_ptr<zip_t, CloseArchive> archive(zip_open(fmu.c_str(), ZIP_RDONLY, &code));
   if (!archive) {
     zip_error_t error;
     zip_error_init_with_code(&error, code);
