@@ -20,7 +20,7 @@ TEST(ConformanceKit, CorrectFixturePassesEveryCheck) {
   EXPECT_EQ(r.count(Verdict::failed), 0) << failures(r);
   EXPECT_EQ(r.count(Verdict::skipped), 0);
   // plugin.descriptor + 9 component checks × 3 kinds + 8 mechanism checks.
-  EXPECT_EQ(r.results.size(), 1u + 9u * 3u + 8u);
+  EXPECT_EQ(r.results.size(), 1u + 10u * 3u + 8u);
 }
 
 // A NaN output with a warning naming it is what a documented singular output does: no defect.
