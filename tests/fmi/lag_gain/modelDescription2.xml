@@ -4,8 +4,7 @@
 <fmiModelDescription fmiVersion="2.0" modelName="lag_gain" guid="{a5e0c1d2-lag-gain-fmi2}"
     description="first-order lag y' = (u - y)/T and feedthrough gain g = k v" generationTool="written by hand"
     variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="lag_gain" canHandleVariableCommunicationStepSize="true"
-      canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
+  <CoSimulation modelIdentifier="lag_gain" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>

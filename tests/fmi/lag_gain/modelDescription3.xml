@@ -4,8 +4,7 @@
 <fmiModelDescription fmiVersion="3.0" modelName="lag_gain" instantiationToken="{a5e0c1d2-lag-gain-fmi3}"
     description="first-order lag y' = (u - y)/T and feedthrough gain g = k v" generationTool="written by hand"
     variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="lag_gain" canHandleVariableCommunicationStepSize="true"
-      canGetAndSetFMUState="true" canSerializeFMUState="true"/>
+  <CoSimulation modelIdentifier="lag_gain" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>
