@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 
 #include "joint_motion.hpp"
+#include "mechsim/core/argument_checks.hpp"
 #include "mechsim/core/joint_transforms.hpp"
 
 namespace mechsim::core {
@@ -79,6 +80,7 @@ MECHSIM_BODY_KERNEL void accelerationStep(const KinematicTree& model, TreeData& 
 const Eigen::VectorXd& aba(const KinematicTree& model, TreeData& d, const Eigen::VectorXd& q,
                            const Eigen::VectorXd& v, const Eigen::VectorXd& tau,
                            const std::vector<Vector6d>* fext) {
+  checkTreeArguments("aba", model, d, q, {{"v", &v}, {"tau", &tau}}, fext);
   jointTransforms(model, d, q, fext != nullptr);
   const int n = model.bodyCount();
   for (int i = 0; i < n; ++i)

@@ -1,10 +1,12 @@
 #include "mechsim/core/crba.hpp"
 
+#include "mechsim/core/argument_checks.hpp"
 #include "mechsim/core/joint_transforms.hpp"
 
 namespace mechsim::core {
 
 const Eigen::MatrixXd& crba(const KinematicTree& model, TreeData& d, const Eigen::VectorXd& q) {
+  checkTreeArguments("crba", model, d, q, {});
   jointTransforms(model, d, q, true);
   for (int i = 0; i < model.bodyCount(); ++i) {
     const auto k = static_cast<std::size_t>(i);

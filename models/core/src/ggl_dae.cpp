@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mechsim/core/argument_checks.hpp"
+
 namespace mechsim::core {
 
 void ConstrainedSystem::massMatrix(ConstVectorRef q, Eigen::MatrixXd& M) const {
@@ -48,6 +50,19 @@ GglDae::GglDae(const ConstrainedSystem& system)
       nv_(system.velocitySize()),
       nc_(system.constraintSize()) {}
 
+void GglDae::checkStateArguments(const char* function, ConstVectorRef y, ConstVectorRef yp, ConstVectorRef u) const {
+  checkSize(function, "y", y.size(), size());
+  checkSize(function, "yp", yp.size(), size());
+  checkSize(function, "u", u.size(), system_.inputSize());
+}
+
+void GglDae::checkConfigurationArguments(const char* function, ConstVectorRef q, ConstVectorRef v,
+                                         std::initializer_list<std::pair<const char*, ConstVectorRef>> inputs) const {
+  checkSize(function, "q", q.size(), nq_);
+  checkSize(function, "v", v.size(), nv_);
+  for (const auto& [name, u] : inputs) checkSize(function, name, u.size(), system_.inputSize());
+}
+
 Eigen::VectorXd GglDae::differentialIds() const {
   Eigen::VectorXd ids = Eigen::VectorXd::Zero(size());
   ids.head(nq_ + nv_).setOnes();
@@ -61,6 +76,8 @@ Eigen::VectorXd GglDae::absoluteTolerances(double state, double multipliers) con
 }
 
 void GglDae::residual(double t, ConstVectorRef y, ConstVectorRef yp, ConstVectorRef u, VectorRef r) const {
+  checkStateArguments("GglDae::residual", y, yp, u);
+  checkSize("GglDae::residual", "r", r.size(), size());
   const auto q = y.segment(0, nq_);
   const auto v = y.segment(nq_, nv_);
   const auto lambda = y.segment(nq_ + nv_, nc_);
@@ -82,6 +99,7 @@ void GglDae::residual(double t, ConstVectorRef y, ConstVectorRef yp, ConstVector
 
 void GglDae::jacobian(double t, double cj, ConstVectorRef y, ConstVectorRef yp, ConstVectorRef u,
                       Eigen::MatrixXd& J) const {
+  checkStateArguments("GglDae::jacobian", y, yp, u);
   const int n = size(), differential = nq_ + nv_;
   J.resize(n, n);
   r0_.resize(n);
@@ -115,6 +133,7 @@ void GglDae::factorSaddlePoint(ConstVectorRef q, SaddlePointFactorization& f) co
 
 void GglDae::accelerations(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u,
                            Eigen::VectorXd& vdot, Eigen::VectorXd& lambda) const {
+  checkConfigurationArguments("GglDae::accelerations", q, v, {{"u", u}});
   Eigen::VectorXd rhs(nv_ + nc_), bias(nv_);
   system_.motionResidual(t, q, v, Eigen::VectorXd::Zero(nv_), u, bias);  // h − B u
   Eigen::VectorXd jdotV(nc_);
@@ -130,6 +149,7 @@ void GglDae::accelerations(double t, ConstVectorRef q, ConstVectorRef v, ConstVe
 
 void GglDae::inputJump(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef uBefore, ConstVectorRef uAfter,
                        Eigen::VectorXd& valueJump, Eigen::VectorXd& rateJump, Eigen::VectorXd& curvatureJump) const {
+  checkConfigurationArguments("GglDae::inputJump", q, v, {{"uBefore", uBefore}, {"uAfter", uAfter}});
   // The saddle-point system is linear in u: [M −Jᵀ; J 0] (Δv̇, Δλ) = (B Δu, 0).
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nv_ + nc_);
   system_.inputForces(t, q, v, uAfter - uBefore, rhs.head(nv_));
@@ -161,6 +181,7 @@ void GglDae::continueAcrossInputJump(DaeIntegrator& ida, ConstVectorRef uBefore,
 
 void GglDae::consistentValues(double t, ConstVectorRef q, ConstVectorRef v, ConstVectorRef u,
                               Eigen::VectorXd& y, Eigen::VectorXd& yp) const {
+  checkConfigurationArguments("GglDae::consistentValues", q, v, {{"u", u}});
   jumpQ_.resize(0);  // a (re)start: the system may have changed (a support exchange, a new load)
   Eigen::VectorXd vdot, lambda;
   accelerations(t, q, v, u, vdot, lambda);

@@ -1,6 +1,7 @@
 #include "mechsim/core/rnea.hpp"
 
 #include "joint_motion.hpp"
+#include "mechsim/core/argument_checks.hpp"
 #include "mechsim/core/joint_transforms.hpp"
 
 namespace mechsim::core {
@@ -45,6 +46,7 @@ MECHSIM_BODY_KERNEL void backwardStep(const KinematicTree& model, TreeData& d, i
 const Eigen::VectorXd& rnea(const KinematicTree& model, TreeData& d, const Eigen::VectorXd& q,
                             const Eigen::VectorXd& v, const Eigen::VectorXd& a,
                             const std::vector<Vector6d>* fext) {
+  checkTreeArguments("rnea", model, d, q, {{"v", &v}, {"a", &a}}, fext);
   jointTransforms(model, d, q, fext != nullptr);
   // Gravity as an upward acceleration of the world (RBDA §5.3): no body needs its own weight term.
   Vector6d a0;

@@ -1,9 +1,13 @@
 #include "mechsim/core/tree_jacobian.hpp"
 
+#include "mechsim/core/argument_checks.hpp"
+
 namespace mechsim::core {
 
 void pointJacobian(const KinematicTree& model, const TreeData& data, int body, const Eigen::Vector3d& point,
                    Eigen::MatrixXd& J) {
+  checkTreeData("pointJacobian", model, data);
+  checkBodyIndex("pointJacobian", model, body);
   J.setZero(6, model.nv());
   const Eigen::Matrix3d P = skew(point);
   for (int j = body; j >= 0; j = model.body(j).parent) {

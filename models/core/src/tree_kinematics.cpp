@@ -1,5 +1,6 @@
 #include "mechsim/core/tree_kinematics.hpp"
 
+#include "mechsim/core/argument_checks.hpp"
 #include "mechsim/core/joint_transforms.hpp"
 
 namespace mechsim::core {
@@ -54,16 +55,19 @@ void run(const KinematicTree& model, TreeData& d, const Eigen::VectorXd& q, cons
 }  // namespace
 
 void forwardKinematics(const KinematicTree& model, TreeData& data, const Eigen::VectorXd& q) {
+  checkTreeArguments("forwardKinematics", model, data, q, {});
   run(model, data, q, nullptr, nullptr, Level::position);
 }
 
 void forwardKinematics(const KinematicTree& model, TreeData& data, const Eigen::VectorXd& q,
                        const Eigen::VectorXd& v) {
+  checkTreeArguments("forwardKinematics", model, data, q, {{"v", &v}});
   run(model, data, q, &v, nullptr, Level::velocity);
 }
 
 void forwardKinematics(const KinematicTree& model, TreeData& data, const Eigen::VectorXd& q,
                        const Eigen::VectorXd& v, const Eigen::VectorXd& a) {
+  checkTreeArguments("forwardKinematics", model, data, q, {{"v", &v}, {"a", &a}});
   run(model, data, q, &v, &a, Level::acceleration);
 }
 

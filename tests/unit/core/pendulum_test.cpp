@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "mechsim/core/dae_integrator.hpp"
@@ -154,6 +156,30 @@ TEST(CartesianPendulum, BaseClassDefaultsMatchClosedForms) {
   pendulum.jacobianRateTimesVelocity(q, v, jdotV);
   // J is linear in q, so the central difference has no truncation error; rounding ~ eps |J| / ε.
   EXPECT_NEAR(jdotV[0], v.squaredNorm(), 1e-9);
+}
+
+TEST(CartesianPendulum, GglEntryPointsNameAWrongSizeArgument) {
+  // y = (q 2, v 2, λ 1, μ 1): six entries; the pendulum has no inputs.
+  const CartesianPendulum pendulum(kMass, kLength, kGravity);
+  const GglDae dae(pendulum);
+  const Eigen::VectorXd y = Eigen::VectorXd::Zero(6), shortY = Eigen::VectorXd::Zero(5), none, oneInput(1);
+  Eigen::VectorXd r(6), vdot, lambda, y0, yp0;
+  Eigen::MatrixXd J;
+  const auto message = [](const std::function<void()>& call) {
+    try {
+      call();
+    } catch (const InvalidInputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message([&] { dae.residual(0.0, shortY, y, none, r); }), "GglDae::residual: y has size 5, expected 6");
+  EXPECT_EQ(message([&] { dae.residual(0.0, y, y, oneInput, r); }), "GglDae::residual: u has size 1, expected 0");
+  EXPECT_EQ(message([&] { dae.jacobian(0.0, 1.0, y, shortY, none, J); }), "GglDae::jacobian: yp has size 5, expected 6");
+  EXPECT_EQ(message([&] { dae.accelerations(0.0, shortY.head(3), y.head(2), none, vdot, lambda); }),
+            "GglDae::accelerations: q has size 3, expected 2");
+  EXPECT_EQ(message([&] { dae.consistentValues(0.0, y.head(2), y.head(1), none, y0, yp0); }),
+            "GglDae::consistentValues: v has size 1, expected 2");
 }
 
 TEST(CartesianPendulum, GglLayoutAndConsistentValuesOfAMovingState) {

@@ -11,6 +11,8 @@
 // q and v are differential, λ and μ algebraic. A mechanism implements ConstrainedSystem; GglDae
 // turns it into the residual, the differential-id vector and consistent initial values.
 #include <Eigen/Core>
+#include <initializer_list>
+#include <utility>
 
 #include "mechsim/core/dae_integrator.hpp"
 #include "mechsim/core/saddle_point.hpp"
@@ -109,6 +111,10 @@ class GglDae {
   }
 
  private:
+  // Size checks of the entry points (InvalidInputError naming the function and the argument).
+  void checkStateArguments(const char* function, ConstVectorRef y, ConstVectorRef yp, ConstVectorRef u) const;
+  void checkConfigurationArguments(const char* function, ConstVectorRef q, ConstVectorRef v,
+                                   std::initializer_list<std::pair<const char*, ConstVectorRef>> inputs) const;
   void factorSaddlePoint(ConstVectorRef q, SaddlePointFactorization& f) const;  // [M −Jᵀ; J 0] at q
 
   const ConstrainedSystem& system_;
