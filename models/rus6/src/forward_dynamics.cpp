@@ -79,6 +79,22 @@ void ForwardDynamicsSystem::motionResidual(double, core::ConstVectorRef q, core:
   r.segment<3>(kQ) = m.Q.transpose() * w.moment;  // body components, as ω_b
 }
 
+void ForwardDynamicsSystem::massMatrix(core::ConstVectorRef q, Eigen::MatrixXd& M) const {
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(kVelocities), u = Eigen::VectorXd::Zero(kInputs);
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(kVelocities), bias(kVelocities), column(kVelocities);
+  motionResidual(0.0, q, v, a, u, bias);
+  M = Eigen::MatrixXd::Zero(kVelocities, kVelocities);
+  for (int j = 0; j < 6; ++j) {
+    a.setZero();
+    a[kP + j] = 1.0;
+    for (int i = 0; j < 3 && i < kLegs; ++i) a[3 * i + j] = 1.0;
+    motionResidual(0.0, q, v, a, u, column);
+    column -= bias;
+    M.block<6, 1>(kP, kP + j) = column.segment<6>(kP);
+    for (int i = 0; j < 3 && i < kLegs; ++i) M.block<3, 1>(3 * i, 3 * i + j) = column.segment<3>(3 * i);
+  }
+}
+
 void ForwardDynamicsSystem::inputForces(double, core::ConstVectorRef, core::ConstVectorRef, core::ConstVectorRef u,
                                         core::VectorRef Bu) const {
   Bu.setZero();

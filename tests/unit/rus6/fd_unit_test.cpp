@@ -99,6 +99,10 @@ TEST(Rus6ForwardDynamics, MassMatrixIsSymmetricPositiveDefinite) {
   // Virtual-power projection of every body: symmetric up to round-off.
   EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-12 * M.cwiseAbs().maxCoeff());
   EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(M).info(), Eigen::Success);
+  // The block-coloured passes give the default's column-by-column differences bit for bit.
+  Eigen::MatrixXd byColumns;
+  system.mechsim::core::ConstrainedSystem::massMatrix(s.q, byColumns);
+  EXPECT_EQ(M, byColumns);
   // ½ vᵀ M v is the kinetic energy (g = 0 removes the potential).
   Parameters p = parameterSet("default");
   p.g = 0;

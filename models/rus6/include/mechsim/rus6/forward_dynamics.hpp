@@ -38,6 +38,9 @@ class ForwardDynamicsSystem : public core::ConstrainedSystem {
   void constraintJacobians(core::ConstVectorRef q, Eigen::MatrixXd& phiQ, Eigen::MatrixXd& J) const override;
   void motionResidual(double t, core::ConstVectorRef q, core::ConstVectorRef v, core::ConstVectorRef vdot,
                       core::ConstVectorRef u, core::VectorRef r) const override;
+  // M by 7 residual passes instead of ConstrainedSystem's 25: a leg's rows depend on its own three
+  // accelerations only and the platform's on its six, so one pass sets a column of every block.
+  void massMatrix(core::ConstVectorRef q, Eigen::MatrixXd& M) const override;
   // B u: crank torque u_i acts on the crank angle θ_i, v index 3i.
   void inputForces(double t, core::ConstVectorRef q, core::ConstVectorRef v, core::ConstVectorRef u,
                    core::VectorRef Bu) const override;
