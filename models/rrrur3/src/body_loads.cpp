@@ -32,11 +32,20 @@ BodyLoad platformLoad(const Model& model, const ChainFrames& f, const ChainMotio
 
 MechanismLoads computeLoads(const Model& model, const JointVector& q, const JointVector& qd, const JointVector& qdd,
                             const Vector6d& fe) {
-  if (!q.allFinite() || !qd.allFinite() || !qdd.allFinite() || !fe.allFinite())
+  if (!q.allFinite()) throw core::InvalidInputError("rrrur3 dynamics: non-finite joint state or external load");
+  std::array<ChainFrames, kChains> frames;
+  for (int i = 0; i < kChains; ++i) frames[i] = chainFrames(model.chain[i], q.segment<6>(6 * i));
+  return computeLoads(model, frames, qd, qdd, fe);
+}
+
+MechanismLoads computeLoads(const Model& model, const std::array<ChainFrames, kChains>& frames, const JointVector& qd,
+                            const JointVector& qdd, const Vector6d& fe) {
+  if (!qd.allFinite() || !qdd.allFinite() || !fe.allFinite())
     throw core::InvalidInputError("rrrur3 dynamics: non-finite joint state or external load");
   MechanismLoads loads;
+  loads.frames = frames;
   for (int i = 0; i < kChains; ++i) {
-    const ChainFrames& f = loads.frames[i] = chainFrames(model.chain[i], q.segment<6>(6 * i));
+    const ChainFrames& f = loads.frames[i];
     const ChainMotion m = chainMotion(f, qd.segment<6>(6 * i), qdd.segment<6>(6 * i));
     for (int b = 0; b < kLinks; ++b) loads.links[i][b] = linkLoad(model, i, b, f, m);
     if (i == 0) loads.platform = platformLoad(model, f, m, 1.0);

@@ -64,14 +64,15 @@ void InverseDynamicsComponent::evaluateOutputs() {
   const JointVector qd = rrrur3::velocityIk(model(), q, d.twist());
   const JointVector qddDesired = rrrur3::accelerationIk(model(), q, qd, d.accelerations());
   const rrrur3::MechanismLoads desiredLoads = rrrur3::computeLoads(model(), q, qd, qddDesired, externalLoad());
-  const rrrur3::ReducedStatics reduced(desiredLoads.frames);  // one LU for both torques
+  const rrrur3::ReducedStatics reduced(desiredLoads.frames);  // one LU and one set of frames for both torques
   Eigen::Map<Vector6d>(feedforward_.data()) = reduced.solve(desiredLoads).tau;
   if (kp_ == 0.0 && kd_ == 0.0) {
     torque_ = feedforward_;
     return;
   }
   const JointVector qdd = rrrur3::accelerationIk(model(), q, qd, d.accelerations() + kd_ * edot + kp_ * e);
-  Eigen::Map<Vector6d>(torque_.data()) = reduced.solve(rrrur3::computeLoads(model(), q, qd, qdd, externalLoad())).tau;
+  Eigen::Map<Vector6d>(torque_.data()) =
+      reduced.solve(rrrur3::computeLoads(model(), desiredLoads.frames, qd, qdd, externalLoad())).tau;
 }
 
 }  // namespace mechsim::rrrur3_plugin

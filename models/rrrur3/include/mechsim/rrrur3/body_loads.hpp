@@ -32,6 +32,9 @@ BodyLoad platformLoad(const Model& model, const ChainFrames& f, const ChainMotio
 
 MechanismLoads computeLoads(const Model& model, const JointVector& q, const JointVector& qd, const JointVector& qdd,
                             const Vector6d& fe);
+// The same at the frames of q (chainFrames of each chain), for several load cases at one configuration.
+MechanismLoads computeLoads(const Model& model, const std::array<ChainFrames, kChains>& frames, const JointVector& qd,
+                            const JointVector& qdd, const Vector6d& fe);
 
 // τ_j = z_j · (resultant moment about o_j of the link D's distal to joint j and of a tip wrench
 // (force, moment about P) carried by the platform-side body): the torques that hold the open chain.
