@@ -1,8 +1,12 @@
 // The FMI 2.0 C API of an exported FMU: the common and the Co-Simulation functions (FMI 2.0 §2.1 and
 // §4.2). Model Exchange, directional derivatives, input/output derivatives and asynchronous steps are
 // refused with the reason in the log.
+#include <climits>
+#include <cstdint>
 #include <exception>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "fmu_instance.hpp"
 #include "mechsim/fmi/fmi2.h"
@@ -142,20 +146,51 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
   return guarded(c, "fmi2SetReal", [&](FmuInstance& i) { return i.setFloat64("fmi2SetReal", vr, nvr, value, nvr); });
 }
 
-// Get/set of the types the component contract has no variables of yet.
-#define MECHSIM_FMI2_MISSING_TYPE(T, E)                                                                             \
-  fmi2Status fmi2Get##T(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, E[]) {                          \
-    return guarded(c, "fmi2Get" #T,                                                                                 \
-                   [&](FmuInstance& i) { return i.accessMissingType("fmi2Get" #T, Call::getValues, #T, vr, nvr); }); \
-  }                                                                                                                 \
-  fmi2Status fmi2Set##T(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const E[]) {                    \
-    return guarded(c, "fmi2Set" #T,                                                                                 \
-                   [&](FmuInstance& i) { return i.accessMissingType("fmi2Set" #T, Call::setValues, #T, vr, nvr); }); \
-  }
-MECHSIM_FMI2_MISSING_TYPE(Integer, fmi2Integer)
-MECHSIM_FMI2_MISSING_TYPE(Boolean, fmi2Boolean)
-MECHSIM_FMI2_MISSING_TYPE(String, fmi2String)
-#undef MECHSIM_FMI2_MISSING_TYPE
+// FMI 2.0 Integer (Int64 and Enumeration variables, within 32 bits) and Boolean are ints; they are
+// converted to the component's std::int64_t and bool.
+fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Integer value[]) {
+  return guarded(c, "fmi2GetInteger", [&](FmuInstance& i) {
+    std::vector<std::int64_t> values(nvr);
+    const Status s = i.getInt64("fmi2GetInteger", vr, nvr, value == nullptr ? nullptr : values.data(), nvr);
+    if (succeeded(s))
+      for (std::size_t k = 0; k < nvr; ++k) {
+        if (values[k] < INT_MIN || values[k] > INT_MAX)
+          return i.refuse("fmi2GetInteger", "value reference " + std::to_string(vr[k]) + " holds " +
+                                                std::to_string(values[k]) + ", beyond the 32 bits of an fmi2Integer");
+        value[k] = static_cast<fmi2Integer>(values[k]);
+      }
+    return s;
+  });
+}
+fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Integer value[]) {
+  return guarded(c, "fmi2SetInteger", [&](FmuInstance& i) {
+    std::vector<std::int64_t> values(value == nullptr ? 0 : nvr);
+    for (std::size_t k = 0; k < values.size(); ++k) values[k] = value[k];
+    return i.setInt64("fmi2SetInteger", vr, nvr, value == nullptr ? nullptr : values.data(), nvr);
+  });
+}
+fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Boolean value[]) {
+  return guarded(c, "fmi2GetBoolean", [&](FmuInstance& i) {
+    std::unique_ptr<bool[]> values(new bool[nvr + 1]);
+    const Status s = i.getBoolean("fmi2GetBoolean", vr, nvr, value == nullptr ? nullptr : values.get(), nvr);
+    if (succeeded(s))
+      for (std::size_t k = 0; k < nvr; ++k) value[k] = values[k] ? fmi2True : fmi2False;
+    return s;
+  });
+}
+fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Boolean value[]) {
+  return guarded(c, "fmi2SetBoolean", [&](FmuInstance& i) {
+    std::unique_ptr<bool[]> values(new bool[nvr + 1]);
+    for (std::size_t k = 0; value != nullptr && k < nvr; ++k) values[k] = value[k] != fmi2False;
+    return i.setBoolean("fmi2SetBoolean", vr, nvr, value == nullptr ? nullptr : values.get(), nvr);
+  });
+}
+fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2String value[]) {
+  return guarded(c, "fmi2GetString", [&](FmuInstance& i) { return i.getString("fmi2GetString", vr, nvr, value, nvr); });
+}
+fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[]) {
+  return guarded(c, "fmi2SetString", [&](FmuInstance& i) { return i.setString("fmi2SetString", vr, nvr, value, nvr); });
+}
 
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* state) {
   return guarded(c, "fmi2GetFMUstate", [&](FmuInstance& i) { return i.getFmuState("fmi2GetFMUstate", state); });

@@ -218,7 +218,25 @@ fmi3Status fmi3SetFloat64(fmi3Instance instance, const fmi3ValueReference vr[], 
                  [&](FmuInstance& i) { return i.setFloat64("fmi3SetFloat64", vr, nvr, values, nValues); });
 }
 
-// Get/set of the types the component contract has no variables of yet.
+// Int64 carries Int64 and Enumeration variables (FMI 3.0 §2.4.7.4); fmi3Boolean is bool and fmi3String
+// a const char*, as in the component contract.
+#define MECHSIM_FMI3_TYPE(T, E)                                                                                    \
+  fmi3Status fmi3Get##T(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, E values[],              \
+                        size_t nValues) {                                                                          \
+    return guarded(instance, "fmi3Get" #T,                                                                         \
+                   [&](FmuInstance& i) { return i.get##T("fmi3Get" #T, vr, nvr, values, nValues); });             \
+  }                                                                                                                \
+  fmi3Status fmi3Set##T(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, const E values[],        \
+                        size_t nValues) {                                                                          \
+    return guarded(instance, "fmi3Set" #T,                                                                         \
+                   [&](FmuInstance& i) { return i.set##T("fmi3Set" #T, vr, nvr, values, nValues); });             \
+  }
+MECHSIM_FMI3_TYPE(Int64, fmi3Int64)
+MECHSIM_FMI3_TYPE(Boolean, fmi3Boolean)
+MECHSIM_FMI3_TYPE(String, fmi3String)
+#undef MECHSIM_FMI3_TYPE
+
+// Get/set of the types the component contract has no variables of.
 #define MECHSIM_FMI3_MISSING_TYPE(T, E)                                                                             \
   fmi3Status fmi3Get##T(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, E[], size_t) {            \
     return guarded(instance, "fmi3Get" #T,                                                                          \
@@ -235,10 +253,7 @@ MECHSIM_FMI3_MISSING_TYPE(Int16, fmi3Int16)
 MECHSIM_FMI3_MISSING_TYPE(UInt16, fmi3UInt16)
 MECHSIM_FMI3_MISSING_TYPE(Int32, fmi3Int32)
 MECHSIM_FMI3_MISSING_TYPE(UInt32, fmi3UInt32)
-MECHSIM_FMI3_MISSING_TYPE(Int64, fmi3Int64)
 MECHSIM_FMI3_MISSING_TYPE(UInt64, fmi3UInt64)
-MECHSIM_FMI3_MISSING_TYPE(Boolean, fmi3Boolean)
-MECHSIM_FMI3_MISSING_TYPE(String, fmi3String)
 #undef MECHSIM_FMI3_MISSING_TYPE
 
 fmi3Status fmi3GetBinary(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, size_t[], fmi3Binary[],

@@ -9,6 +9,7 @@
 
 #include "mechsim/fmi/defaults.hpp"
 #include "mechsim/fmi/instantiation_token.hpp"
+#include "mechsim/value.hpp"
 
 namespace mechsim::fmi {
 
@@ -20,9 +21,9 @@ struct SavedState {
   double time = 0.0;
 };
 
-// Serialised form: magic, time, number of values, values (native byte order: an FMU state is only
-// read back by the same binary on the same platform).
-constexpr char kMagic[8] = {'m', 's', 'f', 'm', 'u', 's', 't', '1'};
+// Serialised form: magic, time, number of values, values, number of texts, then each text's length
+// and bytes (native byte order: an FMU state is only read back by the same binary on the same platform).
+constexpr char kMagic[8] = {'m', 's', 'f', 'm', 'u', 's', 't', '2'};
 
 const char* categoryOf(Status s) {
   switch (s) {
@@ -76,10 +77,14 @@ FmuInstance::FmuInstance(const Setup& setup, std::unique_ptr<PluginLibrary> libr
 void FmuInstance::createComponent() {
   component_ = library_->create();
   timeRef_ = static_cast<ValueRef>(component_->info().variables.size());
-  for (const auto& p : manifest_.parameters)
-    if (!succeeded(component_->setReal(&p.valueRef, 1, &p.value)))
+  for (const auto& p : manifest_.parameters) {
+    const VariableInfo* v = nullptr;
+    for (const auto& candidate : component_->info().variables)
+      if (candidate.valueRef == p.valueRef) v = &candidate;
+    if (v == nullptr || !succeeded(setValue(*component_, *v, p.value)))
       throw std::runtime_error("export-time parameter #" + std::to_string(p.valueRef) +
-                               " refused: " + component_->lastMessage());
+                               " refused: " + (v == nullptr ? "no such variable" : component_->lastMessage()));
+  }
   state_ = FmuState::instantiated;
   time_ = 0.0;
   lastStep_ = Status::ok;
@@ -231,13 +236,60 @@ Status FmuInstance::setFloat64(const char* function, const ValueRef* refs, std::
   return outcome(function, component_->setReal(refs, nRefs, values));
 }
 
+template <class Values, class Body>
+Status FmuInstance::access(const char* function, Call call, const ValueRef* refs, std::size_t nRefs, Values values,
+                           std::size_t nValues, Body&& body) {
+  if (!admit(call, function)) return Status::error;
+  if (nRefs != nValues) return refuse(function, "nValues must equal nValueReferences (scalar variables only)");
+  if (nRefs > 0 && (refs == nullptr || values == nullptr)) return refuse(function, "null array");
+  for (std::size_t i = 0; i < nRefs; ++i)
+    if (refs[i] == timeRef_) return refuse(function, "'time' is a Float64 variable");
+  return outcome(function, body());
+}
+
+Status FmuInstance::getInt64(const char* function, const ValueRef* refs, std::size_t nRefs, std::int64_t* values,
+                             std::size_t nValues) {
+  return access(function, Call::getValues, refs, nRefs, values, nValues,
+                [&] { return component_->getInt64(refs, nRefs, values); });
+}
+
+Status FmuInstance::setInt64(const char* function, const ValueRef* refs, std::size_t nRefs, const std::int64_t* values,
+                             std::size_t nValues) {
+  return access(function, Call::setValues, refs, nRefs, values, nValues,
+                [&] { return component_->setInt64(refs, nRefs, values); });
+}
+
+Status FmuInstance::getBoolean(const char* function, const ValueRef* refs, std::size_t nRefs, bool* values,
+                               std::size_t nValues) {
+  return access(function, Call::getValues, refs, nRefs, values, nValues,
+                [&] { return component_->getBoolean(refs, nRefs, values); });
+}
+
+Status FmuInstance::setBoolean(const char* function, const ValueRef* refs, std::size_t nRefs, const bool* values,
+                               std::size_t nValues) {
+  return access(function, Call::setValues, refs, nRefs, values, nValues,
+                [&] { return component_->setBoolean(refs, nRefs, values); });
+}
+
+Status FmuInstance::getString(const char* function, const ValueRef* refs, std::size_t nRefs, const char** values,
+                              std::size_t nValues) {
+  return access(function, Call::getValues, refs, nRefs, values, nValues,
+                [&] { return component_->getString(refs, nRefs, values); });
+}
+
+Status FmuInstance::setString(const char* function, const ValueRef* refs, std::size_t nRefs, const char* const* values,
+                              std::size_t nValues) {
+  return access(function, Call::setValues, refs, nRefs, values, nValues,
+                [&] { return component_->setString(refs, nRefs, values); });
+}
+
 Status FmuInstance::accessMissingType(const char* function, Call call, const char* type, const ValueRef* refs,
                                       std::size_t nRefs) {
   if (!admit(call, function)) return Status::error;
   if (nRefs == 0) return Status::ok;
   if (refs == nullptr) return refuse(function, "null array");
   return refuse(function, "value reference " + std::to_string(refs[0]) + " is not a " + type +
-                              " variable (this FMU has Float64 variables only)");
+                              " variable (this FMU has Float64, Int64, Boolean, String and Enumeration variables)");
 }
 
 Status FmuInstance::getFmuState(const char* function, void** fmuState) {
@@ -282,7 +334,8 @@ Status FmuInstance::serializedSize(const char* function, const void* fmuState, s
   if (!admit(Call::freeFmuState, function)) return Status::error;
   if (fmuState == nullptr || size == nullptr) return refuse(function, "null FMUState or size");
   const auto* saved = static_cast<const SavedState*>(fmuState);
-  *size = sizeof kMagic + sizeof(double) + sizeof(std::uint64_t) + saved->component.values.size() * sizeof(double);
+  *size = sizeof kMagic + sizeof(double) + 2 * sizeof(std::uint64_t) + saved->component.values.size() * sizeof(double);
+  for (const auto& text : saved->component.texts) *size += sizeof(std::uint64_t) + text.size();
   return Status::ok;
 }
 
@@ -301,6 +354,17 @@ Status FmuInstance::serialize(const char* function, const void* fmuState, unsign
   std::memcpy(p, &count, sizeof count);
   p += sizeof count;
   if (count > 0) std::memcpy(p, saved->component.values.data(), count * sizeof(double));
+  p += count * sizeof(double);
+  const std::uint64_t texts = saved->component.texts.size();
+  std::memcpy(p, &texts, sizeof texts);
+  p += sizeof texts;
+  for (const auto& text : saved->component.texts) {
+    const std::uint64_t length = text.size();
+    std::memcpy(p, &length, sizeof length);
+    p += sizeof length;
+    std::memcpy(p, text.data(), text.size());
+    p += text.size();
+  }
   return Status::ok;
 }
 
@@ -314,11 +378,28 @@ Status FmuInstance::deserialize(const char* function, const unsigned char* bytes
   std::uint64_t count = 0;
   std::memcpy(&saved->time, bytes + sizeof kMagic, sizeof(double));
   std::memcpy(&count, bytes + sizeof kMagic + sizeof(double), sizeof count);
-  if (count > (size - head) / sizeof(double) || size != head + count * sizeof(double))
+  const auto broken = [&] {
     return refuse(function, "serialized state of " + std::to_string(size) + " bytes does not hold " +
-                                std::to_string(count) + " values");
+                                std::to_string(count) + " values and their texts");
+  };
+  if (count > (size - head) / sizeof(double) || size - head - count * sizeof(double) < sizeof(std::uint64_t))
+    return broken();
   saved->component.values.resize(count);
   if (count > 0) std::memcpy(saved->component.values.data(), bytes + head, count * sizeof(double));
+  std::size_t at = head + count * sizeof(double);
+  std::uint64_t texts = 0;
+  std::memcpy(&texts, bytes + at, sizeof texts);
+  at += sizeof texts;
+  for (std::uint64_t k = 0; k < texts; ++k) {
+    std::uint64_t length = 0;
+    if (size - at < sizeof length) return broken();
+    std::memcpy(&length, bytes + at, sizeof length);
+    at += sizeof length;
+    if (size - at < length) return broken();
+    saved->component.texts.emplace_back(reinterpret_cast<const char*>(bytes + at), length);
+    at += length;
+  }
+  if (at != size) return broken();
   *fmuState = saved.release();
   return Status::ok;
 }

@@ -3,6 +3,7 @@
 // FMU's resources, the state machine (state_machine.hpp), FMU states and their serialisation, and the
 // logger. fmi3_functions.cpp and fmi2_functions.cpp translate the C API onto it; statuses keep the
 // numeric values FMI gives them (ok 0 ... fatal 4).
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <set>
@@ -52,8 +53,17 @@ class FmuInstance {
   Status getFloat64(const char* function, const ValueRef* refs, std::size_t nRefs, double* values, std::size_t nValues);
   Status setFloat64(const char* function, const ValueRef* refs, std::size_t nRefs, const double* values,
                     std::size_t nValues);
-  // Get/set of a variable type this FMU has none of: ok for an empty list, else an error naming the
-  // first value reference.
+  // Int64 and Enumeration (FMI 3.0 Int64, FMI 2.0 Integer), Boolean and String variables.
+  Status getInt64(const char* function, const ValueRef* refs, std::size_t nRefs, std::int64_t* values, std::size_t nValues);
+  Status setInt64(const char* function, const ValueRef* refs, std::size_t nRefs, const std::int64_t* values,
+                  std::size_t nValues);
+  Status getBoolean(const char* function, const ValueRef* refs, std::size_t nRefs, bool* values, std::size_t nValues);
+  Status setBoolean(const char* function, const ValueRef* refs, std::size_t nRefs, const bool* values, std::size_t nValues);
+  Status getString(const char* function, const ValueRef* refs, std::size_t nRefs, const char** values, std::size_t nValues);
+  Status setString(const char* function, const ValueRef* refs, std::size_t nRefs, const char* const* values,
+                   std::size_t nValues);
+  // Get/set of a variable type the component contract has none of: ok for an empty list, else an
+  // error naming the first value reference.
   Status accessMissingType(const char* function, Call call, const char* type, const ValueRef* refs, std::size_t nRefs);
 
   Status getFmuState(const char* function, void** fmuState);
@@ -77,6 +87,10 @@ class FmuInstance {
   FmuInstance(const Setup& setup, std::unique_ptr<PluginLibrary> library, FmuManifest manifest);
   void createComponent();
   bool admit(Call call, const char* function);
+  // The checks of a typed get/set (state, sizes, null arrays, `time` is Float64), then `call`.
+  template <class Values, class Body>
+  Status access(const char* function, Call call, const ValueRef* refs, std::size_t nRefs, Values values,
+                std::size_t nValues, Body&& body);
   // Logs a component status other than ok and moves to the error or fatal state as FMI prescribes.
   Status outcome(const char* function, Status status);
   void log(Status status, const std::string& message) const;

@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "mechsim/fmi/import/imported_fmu.hpp"
 #include "mechsim/host/variable_lookup.hpp"
+#include "mechsim/value.hpp"
 #include "plugin_options.hpp"
 
 namespace mechsim::cli {
@@ -15,7 +16,7 @@ namespace {
 const char* kHelp =
     "usage: mechsim describe KIND|FILE.fmu [--plugin-path DIR]...\n"
     "\n"
-    "Prints the variables of component kind KIND (value reference, name, causality, variability, unit,\n"
+    "Prints the variables of component kind KIND (value reference, name, type, causality, variability, unit,\n"
     "start value, description, and for outputs the inputs they depend on at the same instant) and its\n"
     "ports. For an FMU (an argument ending in .fmu): its FMI version, capabilities and binaries, the\n"
     "variables as a scenario sees them with `kind: fmu`, and the variables the host ignores. The FMU's\n"
@@ -48,12 +49,15 @@ std::string names(const ComponentInfo& info, const std::vector<ValueRef>& refs) 
 
 void printVariables(const ComponentInfo& info) {
   std::vector<std::vector<std::string>> rows = {
-      {"ref", "name", "causality", "variability", "unit", "start", "description", "depends on"}};
+      {"ref", "name", "type", "causality", "variability", "unit", "start", "description", "depends on"}};
   for (const auto& v : info.variables) {
     std::ostringstream start;
     start.precision(10);
-    start << v.start;
-    rows.push_back({std::to_string(v.valueRef), v.name, toString(v.causality), toString(v.variability), v.unit,
+    if (const double* x = std::get_if<double>(&v.start)) start << *x;
+    else start << valueText(v, v.start);
+    const std::string type = std::string(toString(v.type)) +
+                             (v.type == VariableType::enumeration ? " (" + itemNames(v) + ")" : "");
+    rows.push_back({std::to_string(v.valueRef), v.name, type, toString(v.causality), toString(v.variability), v.unit,
                     start.str(), v.description,
                     v.causality == Causality::output ? names(info, v.dependsOn) : ""});
   }

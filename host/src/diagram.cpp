@@ -6,10 +6,13 @@
 
 #include "mechsim/host/error.hpp"
 #include "mechsim/host/variable_lookup.hpp"
+#include "mechsim/value.hpp"
 
 namespace mechsim::host {
 
 namespace {
+
+constexpr double kPi = 3.14159265358979323846;
 
 // Up to a dozen names, for "has no X (Xs: ...)" messages.
 std::string nameList(const std::vector<std::string>& names) {
@@ -111,6 +114,7 @@ class Builder {
                         std::to_string(from.refs.size()) + " element(s), '" + c.to + "' has " +
                         std::to_string(to.refs.size()));
       for (std::size_t k = 0; k < to.refs.size(); ++k) {
+        checkTypes(instances, from, to, k, c.where + ": " + context);
         const auto key = std::make_pair(to.instance, to.refs[k]);
         if (auto it = driven.find(key); it != driven.end())
           throw HostError(c.where + ": " + context + ": input '" + instances[to.instance].name + "." +
@@ -125,16 +129,26 @@ class Builder {
   void record(const std::vector<Instance>& instances, std::vector<RecordedVariable>& recorded) const {
     auto add = [&](std::size_t instance, ValueRef ref) {
       const VariableInfo* v = findVariable(instances[instance].component->info(), ref);
-      recorded.push_back({instance, ref, instances[instance].name + "." + v->name + " [" + (v->unit.empty() ? "1" : v->unit) + "]"});
+      recorded.push_back({instance, ref, instances[instance].name + "." + v->name + " [" + (v->unit.empty() ? "1" : v->unit) + "]", v});
     };
-    if (scenario_.records.empty()) {
+    auto isString = [&](std::size_t instance, ValueRef ref) {
+      return findVariable(instances[instance].component->info(), ref)->type == VariableType::string;
+    };
+    if (scenario_.records.empty()) {  // every output the host can record
       for (std::size_t i = 0; i < instances.size(); ++i)
-        for (ValueRef r : refsOf(instances[i].component->info(), Causality::output)) add(i, r);
+        for (ValueRef r : refsOf(instances[i].component->info(), Causality::output))
+          if (!isString(i, r)) add(i, r);
       return;
     }
     for (const auto& r : scenario_.records) {
       const Endpoint e = resolve(instances, r.target, r.where, "record '" + r.target + "'");
-      for (ValueRef ref : e.refs) add(e.instance, ref);
+      for (ValueRef ref : e.refs) {
+        if (isString(e.instance, ref))
+          throw HostError(r.where + ": record '" + r.target + "': '" + instances[e.instance].name + "." +
+                          findVariable(instances[e.instance].component->info(), ref)->name +
+                          "' is String; the host records and exchanges numbers and Enumerations only");
+        add(e.instance, ref);
+      }
     }
   }
 
@@ -145,35 +159,40 @@ class Builder {
       if (v.causality == causality) refs.push_back(v.valueRef);
     return refs;
   }
+  // Both ends of a scalar link have the same type; Enumerations also the same items.
+  static void checkTypes(const std::vector<Instance>& instances, const Endpoint& from, const Endpoint& to,
+                         std::size_t k, const std::string& context) {
+    const VariableInfo& out = *findVariable(instances[from.instance].component->info(), from.refs[k]);
+    const VariableInfo& in = *findVariable(instances[to.instance].component->info(), to.refs[k]);
+    auto text = [](const VariableInfo& v) {
+      return std::string(toString(v.type)) + (v.type == VariableType::enumeration ? " (" + itemNames(v) + ")" : "");
+    };
+    const bool sameItems = std::equal(out.items.begin(), out.items.end(), in.items.begin(), in.items.end(),
+                                      [](const EnumerationItem& a, const EnumerationItem& b) {
+                                        return a.name == b.name && a.value == b.value;
+                                      });
+    if (out.type == VariableType::string)
+      throw HostError(context + ": '" + instances[from.instance].name + "." + out.name +
+                      "' is String; the host records and exchanges numbers and Enumerations only");
+    if (out.type != in.type || !sameItems)
+      throw HostError(context + ": type mismatch: output '" + instances[from.instance].name + "." + out.name + "' is " +
+                      text(out) + ", input '" + instances[to.instance].name + "." + in.name + "' is " + text(in));
+  }
   static std::string article(const Endpoint& e) {
     const std::string c = toString(e.causality);
     return std::string(c == "input" || c == "output" ? "an " : "a ") + c + (e.port ? " port" : "");
   }
 
-  // Named sets come from the plugin's mechanism description; the component selects one through its
-  // `parameter_set` parameter, an index into MechanismDescription::parameterSets (host/README.md).
+  // A named set is an item of the component's `parameter_set` Enumeration (host/README.md).
   void selectParameterSet(const Instance& in, const ComponentSpec& spec) const {
     const std::string self = spec.parameterSetWhere + ": component '" + spec.name + "' (kind " + in.kind + ")";
-    if (spec.kind == kFmuKind)
-      throw HostError(self + ": an FMU has no named parameter sets; give its 'parameter_set' parameter a number");
     const VariableInfo* v = findVariable(in.component->info(), "parameter_set");
-    if (v == nullptr || v->causality != Causality::parameter)
+    if (v == nullptr || v->causality != Causality::parameter || v->type != VariableType::enumeration)
       throw HostError(self + ": this kind has no 'parameter_set' parameter, so it takes no named parameter set");
-    const Plugin* plugin = plugins_.pluginForKind(spec.kind);
-    if (!plugin->hasMechanism())
-      throw HostError(self + ": plugin '" + plugin->name() + "' has no mechanism, so it names no parameter sets");
-    std::vector<std::string> sets;
-    try {
-      sets = plugin->createMechanism()->description().parameterSets;
-    } catch (const PluginLoadError& e) {
-      throw HostError(self + ": " + e.what());
-    }
-    const auto it = std::find(sets.begin(), sets.end(), *spec.parameterSet);
-    if (it == sets.end())
-      throw HostError(self + ": unknown parameter set '" + *spec.parameterSet + "' (sets of plugin '" +
-                      plugin->name() + "': " + nameList(sets) + ")");
-    const double index = static_cast<double>(it - sets.begin());
-    if (!succeeded(in.component->setReal(&v->valueRef, 1, &index)))
+    const EnumerationItem* item = findItem(*v, *spec.parameterSet);
+    if (item == nullptr)
+      throw HostError(self + ": unknown parameter set '" + *spec.parameterSet + "' (sets: " + itemNames(*v) + ")");
+    if (!succeeded(in.component->setInt64(&v->valueRef, 1, &item->value)))
       throw HostError(self + ": parameter set '" + *spec.parameterSet + "' refused: " + in.component->lastMessage());
   }
 
@@ -195,15 +214,15 @@ class Builder {
         if (l.toInstance == instanceIndex && l.toRef == v->valueRef)
           throw HostError(self + ": input '" + p.name + "' is connected at " + l.where + ", so it cannot be given a value");
     }
-    if (p.fromDegrees && v->unit.rfind("rad", 0) != 0)
-      throw HostError(self + ": '" + p.name + "_deg' converts degrees to radians, but '" + p.name + "' has unit '" +
-                      v->unit + "'");
-    if (!succeeded(in.component->setReal(&v->valueRef, 1, &p.value))) {
-      std::ostringstream os;
-      os.precision(17);
-      os << self << ": " << p.name << " = " << p.value << " refused: " << in.component->lastMessage();
-      throw HostError(os.str());
-    }
+    if (p.fromDegrees && (v->type != VariableType::float64 || v->unit.rfind("rad", 0) != 0))
+      throw HostError(self + ": '" + p.name + "_deg' converts degrees to radians, but '" + p.name + "' has " +
+                      (v->type == VariableType::float64 ? "unit '" + v->unit + "'" : std::string("type ") + toString(v->type)));
+    Value value;
+    std::string why;
+    if (!parseValue(*v, p.text, value, why)) throw HostError(self + ": " + why);
+    if (p.fromDegrees) value = std::get<double>(value) * kPi / 180.0;
+    if (!succeeded(setValue(*in.component, *v, value)))
+      throw HostError(self + ": " + p.name + " = " + valueText(*v, value) + " refused: " + in.component->lastMessage());
   }
 
   // Kind fmu: the file is relative to the scenario file's folder.

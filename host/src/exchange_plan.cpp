@@ -113,15 +113,20 @@ class Graph {
   std::size_t slots_ = 0;
 };
 
-// Appends the actions of one round: reads, then writes, each batched per instance in instance order.
-void appendRound(const Graph& g, const std::vector<std::size_t>& round, std::vector<ExchangeAction>& actions) {
+// Appends the actions of one round: reads, then writes, each batched per instance (in instance order)
+// and variable type.
+void appendRound(const Graph& g, const std::vector<const ComponentInfo*>& infos, const std::vector<std::size_t>& round,
+                 std::vector<ExchangeAction>& actions) {
   for (const auto type : {ExchangeAction::Type::getOutputs, ExchangeAction::Type::setInputs}) {
     const bool output = type == ExchangeAction::Type::getOutputs;
-    std::map<std::size_t, ExchangeAction> byInstance;
+    std::map<std::pair<std::size_t, VariableType>, ExchangeAction> byInstance;
     for (std::size_t n : round) {
       const Node& node = g.nodes()[n];
       if (node.output != output) continue;
-      ExchangeAction& a = byInstance.try_emplace(node.instance, ExchangeAction{type, node.instance, {}, {}}).first->second;
+      const VariableType valueType = findVariable(*infos[node.instance], node.ref)->type;
+      ExchangeAction& a =
+          byInstance.try_emplace({node.instance, valueType}, ExchangeAction{type, node.instance, {}, {}, valueType})
+              .first->second;
       a.refs.push_back(node.ref);
       a.slots.push_back(output ? node.slot : g.nodes()[node.source].slot);
     }
@@ -136,18 +141,18 @@ ExchangePlan planExchange(const std::vector<std::string>& names, const std::vect
   const Graph graph(names, infos, links);
   ExchangePlan plan;
   plan.slotCount = graph.slotCount();
-  for (const auto& round : graph.rounds()) appendRound(graph, round, plan.step);
+  for (const auto& round : graph.rounds()) appendRound(graph, infos, round, plan.step);
 
   std::vector<bool> exited(names.size(), false);
   for (const auto& a : plan.step) {
     if (a.type == ExchangeAction::Type::getOutputs && !exited[a.instance]) {
-      plan.initialization.push_back({ExchangeAction::Type::exitInitialization, a.instance, {}, {}});
+      plan.initialization.push_back({ExchangeAction::Type::exitInitialization, a.instance, {}, {}, VariableType::float64});
       exited[a.instance] = true;
     }
     plan.initialization.push_back(a);
   }
   for (std::size_t i = 0; i < names.size(); ++i)
-    if (!exited[i]) plan.initialization.push_back({ExchangeAction::Type::exitInitialization, i, {}, {}});
+    if (!exited[i]) plan.initialization.push_back({ExchangeAction::Type::exitInitialization, i, {}, {}, VariableType::float64});
   return plan;
 }
 

@@ -15,12 +15,21 @@
 #include "mechsim/host/step_pool.hpp"
 #include "mechsim/host/thread_choice.hpp"
 #include "mechsim/host/variable_lookup.hpp"
+#include "typed_numbers.hpp"
 
 namespace mechsim::host {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The Component call that reads or writes a batch of `type`, for messages.
+const char* getCall(VariableType type) {
+  return type == VariableType::float64 ? "getReal" : type == VariableType::boolean ? "getBoolean" : "getInt64";
+}
+const char* setCall(VariableType type) {
+  return type == VariableType::float64 ? "setReal" : type == VariableType::boolean ? "setBoolean" : "setInt64";
+}
 
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
@@ -30,6 +39,7 @@ void average(double& mean, double sample) { mean = mean == 0.0 ? sample : mean +
 
 struct RecordBatch {
   std::size_t instance;
+  VariableType type;
   std::vector<ValueRef> refs;
   std::vector<std::size_t> columns;
   std::vector<double> values;
@@ -42,6 +52,7 @@ struct alignas(64) IslandRun {
   const Island* island = nullptr;
   std::vector<RecordBatch> records;
   std::vector<double> slots, values;
+  TypedScratch scratch;
   std::vector<double> componentSeconds;  // per island instance, with RunOptions::timeComponents
   std::vector<std::string> warnings;
   std::exception_ptr failure;
@@ -69,8 +80,10 @@ class Run {
     for (std::size_t k = 0; k < d.recorded().size(); ++k) {
       const RecordedVariable& v = d.recorded()[k];
       auto& records = islands_[islandOf[v.instance]].records;
-      auto b = std::find_if(records.begin(), records.end(), [&](const RecordBatch& r) { return r.instance == v.instance; });
-      if (b == records.end()) b = records.insert(records.end(), {v.instance, {}, {}, {}});
+      const VariableType type = findVariable(component(v.instance).info(), v.ref)->type;
+      auto b = std::find_if(records.begin(), records.end(),
+                            [&](const RecordBatch& r) { return r.instance == v.instance && r.type == type; });
+      if (b == records.end()) b = records.insert(records.end(), {v.instance, type, {}, {}, {}});
       b->refs.push_back(v.ref);
       b->columns.push_back(k);
       b->values.resize(b->refs.size());
@@ -81,13 +94,18 @@ class Run {
     const Experiment& e = d_.experiment();
     const auto steps = static_cast<long long>(std::llround((e.stop - e.start) / e.step));
     std::vector<std::string> labels;
-    for (const auto& r : d_.recorded()) labels.push_back(r.label);
+    std::vector<const VariableInfo*> variables;
+    for (const auto& r : d_.recorded()) {
+      labels.push_back(r.label);
+      variables.push_back(r.variable);
+    }
+    sink_.columns(variables);
     sink_.begin(labels);
 
     std::vector<std::string> warnings;
     for (std::size_t i = 0; i < d_.instances().size(); ++i)
       check(i, component(i).enterInitialization(e.tolerance, e.start, e.stop), "enterInitialization", e.start, warnings);
-    exchange(d_.plan().initialization, e.start, slots_, values_, warnings, nullptr);
+    exchange(d_.plan().initialization, e.start, slots_, values_, scratch_, warnings, nullptr);
     report(warnings);
     for (auto& r : islands_)
       for (auto& b : r.records) read(b, e.start, r);
@@ -187,7 +205,8 @@ class Run {
 
   // Adds each call's time to its component when `timed` is given.
   void exchange(const std::vector<ExchangeAction>& actions, double t, std::vector<double>& slots,
-                std::vector<double>& values, std::vector<std::string>& warnings, IslandRun* timed) const {
+                std::vector<double>& values, TypedScratch& scratch, std::vector<std::string>& warnings,
+                IslandRun* timed) const {
     for (const auto& a : actions) {
       Component& c = component(a.instance);
       const auto start = timed ? Clock::now() : Clock::time_point{};
@@ -197,13 +216,15 @@ class Run {
           break;
         case ExchangeAction::Type::getOutputs:
           values.resize(a.refs.size());
-          check(a.instance, c.getReal(a.refs.data(), a.refs.size(), values.data()), "getReal", t, warnings, &a.refs);
+          check(a.instance, readNumbers(c, a.valueType, a.refs, values.data(), scratch), getCall(a.valueType), t,
+                warnings, &a.refs);
           for (std::size_t k = 0; k < a.slots.size(); ++k) slots[a.slots[k]] = values[k];
           break;
         case ExchangeAction::Type::setInputs:
           values.resize(a.refs.size());
           for (std::size_t k = 0; k < a.slots.size(); ++k) values[k] = slots[a.slots[k]];
-          check(a.instance, c.setReal(a.refs.data(), a.refs.size(), values.data()), "setReal", t, warnings, &a.refs);
+          check(a.instance, writeNumbers(c, a.valueType, a.refs, values.data(), scratch), setCall(a.valueType), t,
+                warnings, &a.refs);
           break;
       }
       if (timed) timed->componentSeconds[local_[a.instance]] += since(start);
@@ -212,8 +233,8 @@ class Run {
 
   void read(RecordBatch& b, double t, IslandRun& r) const {
     const auto start = options_.timeComponents ? Clock::now() : Clock::time_point{};
-    check(b.instance, component(b.instance).getReal(b.refs.data(), b.refs.size(), b.values.data()), "getReal", t,
-          r.warnings, &b.refs, " for recording");
+    check(b.instance, readNumbers(component(b.instance), b.type, b.refs, b.values.data(), r.scratch), getCall(b.type),
+          t, r.warnings, &b.refs, " for recording");
     if (options_.timeComponents) r.componentSeconds[local_[b.instance]] += since(start);
   }
 
@@ -228,7 +249,7 @@ class Run {
         if (timed) r.componentSeconds[local_[i]] += since(called);
         check(i, s, "doStep", t_, r.warnings);
       }
-      exchange(r.island->step, next_, r.slots, r.values, r.warnings, timed ? &r : nullptr);
+      exchange(r.island->step, next_, r.slots, r.values, r.scratch, r.warnings, timed ? &r : nullptr);
       for (auto& b : r.records) read(b, next_, r);
     } catch (...) {
       r.failure = std::current_exception();
@@ -278,6 +299,7 @@ class Run {
   ResultSink& sink_;
   const RunOptions& options_;
   std::vector<double> slots_, row_, values_;  // initialization exchange and the row
+  TypedScratch scratch_;                      // of the initialization exchange
   std::vector<std::size_t> local_;            // instance -> its index in its island
   std::vector<IslandRun> islands_;
   std::unique_ptr<StepPool> pool_;

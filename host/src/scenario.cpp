@@ -22,7 +22,6 @@ bool wholeSteps(const Experiment& e) {
   return std::abs(steps - std::round(steps)) <= 1e-9 * std::max(1.0, steps);
 }
 
-constexpr double kPi = 3.14159265358979323846;
 const std::string kDegSuffix = "_deg";
 
 std::string trim(const std::string& s) {
@@ -132,11 +131,10 @@ Experiment readExperiment(const Reader& r, const YAML::Node& n) {
   return e;
 }
 
-ParameterSpec parameter(const std::string& key, double value, std::string where) {
-  ParameterSpec p{key, value, false, std::move(where)};
+ParameterSpec parameter(const std::string& key, std::string text, std::string where) {
+  ParameterSpec p{key, std::move(text), false, std::move(where)};
   if (key.size() > kDegSuffix.size() && key.compare(key.size() - kDegSuffix.size(), kDegSuffix.size(), kDegSuffix) == 0) {
     p.name = key.substr(0, key.size() - kDegSuffix.size());
-    p.value = value * kPi / 180.0;
     p.fromDegrees = true;
   }
   return p;
@@ -158,8 +156,6 @@ ComponentSpec readComponent(const Reader& r, const YAML::Node& n, std::size_t in
   if (fmu) c.file = r.text(r.required(n, "file", self + " (kind fmu)"), self + ": file");
   else if (n["file"]) r.fail(n["file"], self + ": 'file' names an FMU and is only for kind fmu (this is kind " + c.kind + ")");
   if (const YAML::Node set = n["parameter_set"]) {
-    if (fmu)
-      r.fail(set, self + ": an FMU has no named parameter sets; set its parameters (e.g. a 'parameter_set' index) under 'parameters'");
     c.parameterSet = r.text(set, self + ": parameter_set");
     c.parameterSetWhere = r.at(set);
   }
@@ -168,7 +164,9 @@ ComponentSpec readComponent(const Reader& r, const YAML::Node& n, std::size_t in
     std::map<std::string, std::string> seen;  // name -> where, to refuse `p` and `p_deg` together
     for (const auto& kv : params) {
       const std::string key = r.text(kv.first, self + ": parameter name");
-      ParameterSpec p = parameter(key, r.number(kv.second, self + ": parameter '" + key + "'"), r.at(kv.first));
+      if (!kv.second.IsScalar())
+        r.fail(kv.second, self + ": parameter '" + key + "' must be a single value, not a collection");
+      ParameterSpec p = parameter(key, kv.second.Scalar(), r.at(kv.first));
       if (auto it = seen.find(p.name); it != seen.end())
         r.fail(kv.first, self + ": parameter '" + p.name + "' is given twice (also at " + it->second + ")");
       seen.emplace(p.name, p.where);
@@ -282,16 +280,12 @@ void applyOverride(Scenario& scenario, const std::string& assignment) {
   const std::string valueText = trim(assignment.substr(eq + 1));
   for (auto& c : scenario.components) {
     if (c.name != component) continue;
-    double value = 0.0;
-    if (!parseDouble(valueText, value)) {
-      if (key == "parameter_set" && !valueText.empty()) {  // a named set, as in the file
-        c.parameterSet = valueText;
-        c.parameterSetWhere = where;
-        return;
-      }
-      throw HostError(where + ": '" + valueText + "' is not a finite number");
+    if (key == "parameter_set") {  // a named set, as in the file
+      c.parameterSet = valueText;
+      c.parameterSetWhere = where;
+      return;
     }
-    ParameterSpec p = parameter(key, value, where);
+    ParameterSpec p = parameter(key, valueText, where);
     for (auto& existing : c.parameters) {
       if (existing.name == p.name) {
         existing = p;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include <cstdint>
+
 #include "mechsim/core/error.hpp"
 #include "mechsim/sdk/component_base.hpp"
 #include "slider_crank.hpp"
@@ -19,16 +21,14 @@ class SliderCrankComponent : public mechsim::sdk::ComponentBase {
       if (e.geometry || !geometryOnly) addParameter(e.name, &(params_.*e.member), e.unit, e.description);
   }
   void addBranchParameter() {
-    addParameter("branch", &branch_, "1", "assembly branch of the crank: 0 above the slider axis, 1 below");
+    asEnumeration(addParameter("branch", &branch_, "assembly branch of the crank"),
+                  {{"above", 0, "crank pin above the slider axis"}, {"below", 1, "crank pin below the slider axis"}});
   }
-  CrankBranch branch() const {
-    if (branch_ != 0.0 && branch_ != 1.0)
-      throw mechsim::core::InvalidInputError("parameter 'branch' = " + std::to_string(branch_) + " must be 0 or 1");
-    return static_cast<CrankBranch>(static_cast<int>(branch_));
-  }
+  // An Enumeration: setInt64 admits only its items.
+  CrankBranch branch() const { return static_cast<CrankBranch>(static_cast<int>(branch_)); }
 
   Parameters params_;
-  double branch_ = 0.0;
+  std::int64_t branch_ = 0;
 };
 
 }  // namespace slider_crank

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "mechsim/value.hpp"
+
 namespace mechsim::fmi {
 
 namespace {
@@ -20,8 +22,8 @@ std::uint64_t fnv1a(const std::string& text, std::uint64_t hash) {
 
 }  // namespace
 
-double startValue(const VariableInfo& v, const std::vector<ParameterValue>& parameters) {
-  double start = v.start;
+Value startValue(const VariableInfo& v, const std::vector<ParameterValue>& parameters) {
+  Value start = v.start;
   for (const auto& p : parameters)
     if (p.valueRef == v.valueRef) start = p.value;  // the last one given wins, as in the manifest
   return start;
@@ -33,10 +35,14 @@ std::string instantiationToken(int fmiVersion, const ComponentInfo& info, const 
   text << "fmi " << fmiVersion << "\nkind " << info.kind << "\nplugin " << pluginName << " " << pluginVersion
        << "\nvariable-step " << info.canHandleVariableStepSize << "\nstate " << info.canGetAndSetState << "\n";
   for (const auto& v : info.variables) {
-    char start[64];
-    std::snprintf(start, sizeof start, "%a", startValue(v, parameters));
-    text << v.valueRef << " " << v.name << " " << toString(v.causality) << " " << toString(v.variability) << " "
-         << toString(v.initial) << " " << v.unit << " " << start << " [";
+    const Value value = startValue(v, parameters);
+    char start[64] = "";
+    if (const double* x = std::get_if<double>(&value)) std::snprintf(start, sizeof start, "%a", *x);
+    text << v.valueRef << " " << v.name << " " << toString(v.type) << " " << toString(v.causality) << " "
+         << toString(v.variability) << " " << toString(v.initial) << " " << v.unit << " "
+         << (std::holds_alternative<double>(value) ? std::string(start) : valueText(v, value)) << " [";
+    for (const auto& item : v.items) text << " " << item.name << "=" << item.value;
+    text << " ] [";
     for (ValueRef d : v.dependsOn) text << " " << d;
     text << " ] " << v.description << "\n";
   }

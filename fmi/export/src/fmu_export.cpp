@@ -1,11 +1,8 @@
 #include "mechsim/fmi/fmu_export.hpp"
 
-#include <algorithm>
 #include <cctype>
 #include <cfloat>
-#include <cmath>
 #include <ctime>
-#include <sstream>
 
 #include "mechsim/fmi/defaults.hpp"
 #include "mechsim/fmi/fmu_archive.hpp"
@@ -13,6 +10,7 @@
 #include "mechsim/fmi/model_description.hpp"
 #include "mechsim/fmi/plugin_bundle.hpp"
 #include "mechsim/host/variable_lookup.hpp"
+#include "mechsim/value.hpp"
 
 namespace mechsim::fmi {
 
@@ -31,21 +29,15 @@ std::string utcNow() {
 
 std::string platformFolder(int fmiVersion) { return fmiVersion == 3 ? "x86_64-linux" : "linux64"; }
 
-ParameterValue parameterSet(const host::Plugin& plugin, const ComponentInfo& info, const std::string& name) {
+// A named set is an item of the kind's `parameter_set` Enumeration (host/README.md).
+ParameterValue parameterSet(const ComponentInfo& info, const std::string& name) {
   const std::string self = "--parameter-set " + name + ": kind '" + info.kind + "'";
   const VariableInfo* v = host::findVariable(info, "parameter_set");
-  if (v == nullptr || v->causality != Causality::parameter)
+  if (v == nullptr || v->causality != Causality::parameter || v->type != VariableType::enumeration)
     throw ExportError(self + " has no 'parameter_set' parameter, so it takes no named parameter set");
-  if (!plugin.hasMechanism())
-    throw ExportError(self + ": plugin '" + plugin.name() + "' has no mechanism, so it names no parameter sets");
-  const std::vector<std::string> sets = plugin.createMechanism()->description().parameterSets;
-  const auto it = std::find(sets.begin(), sets.end(), name);
-  if (it == sets.end()) {
-    std::string known;
-    for (const auto& s : sets) known += (known.empty() ? "" : ", ") + s;
-    throw ExportError(self + ": unknown parameter set (sets of plugin '" + plugin.name() + "': " + known + ")");
-  }
-  return {v->valueRef, static_cast<double>(it - sets.begin())};
+  const EnumerationItem* item = findItem(*v, name);
+  if (item == nullptr) throw ExportError(self + ": unknown parameter set (sets: " + itemNames(*v) + ")");
+  return {v->valueRef, item->value};
 }
 
 ParameterValue assignment(const ComponentInfo& info, const std::string& text) {
@@ -59,23 +51,20 @@ ParameterValue assignment(const ComponentInfo& info, const std::string& text) {
   if (v->causality != Causality::parameter && v->causality != Causality::input)
     throw ExportError(self + ": '" + name + "' is an " + toString(v->causality) +
                       "; only parameters and input start values can be set");
-  char* end = nullptr;
-  const double value = std::strtod(valueText.c_str(), &end);
-  if (valueText.empty() || *end != '\0' || !std::isfinite(value))
-    throw ExportError(self + ": '" + valueText + "' is not a finite number");
-  return {v->valueRef, value};
+  ParameterValue p{v->valueRef, 0.0};
+  std::string why;
+  if (!parseValue(*v, valueText, p.value, why)) throw ExportError(self + ": " + why);
+  return p;
 }
 
 // Sets the values on a fresh instance and initialises it, so a value the component refuses is an
 // export error and not a failure in someone else's importer.
 void probe(Component& c, const std::vector<ParameterValue>& parameters) {
-  for (const auto& p : parameters)
-    if (!succeeded(c.setReal(&p.valueRef, 1, &p.value))) {
-      std::ostringstream os;
-      os.precision(17);
-      os << "'" << host::findVariable(c.info(), p.valueRef)->name << "' = " << p.value << " refused: " << c.lastMessage();
-      throw ExportError(os.str());
-    }
+  for (const auto& p : parameters) {
+    const VariableInfo& v = *host::findVariable(c.info(), p.valueRef);
+    if (!succeeded(setValue(c, v, p.value)))
+      throw ExportError("'" + v.name + "' = " + valueText(v, p.value) + " refused: " + c.lastMessage());
+  }
   if (!succeeded(c.enterInitialization(kDefaultTolerance, kDefaultStartTime, DBL_MAX)))
     throw ExportError("the parameter values are refused at initialisation: " + c.lastMessage());
 }
@@ -102,7 +91,7 @@ ExportResult exportFmu(const host::PluginRegistry& plugins, const ExportOptions&
   const ComponentInfo& info = component->info();
 
   std::vector<ParameterValue> parameters;
-  if (o.parameterSet) parameters.push_back(parameterSet(plugin, info, *o.parameterSet));
+  if (o.parameterSet) parameters.push_back(parameterSet(info, *o.parameterSet));
   for (const auto& a : o.assignments) parameters.push_back(assignment(info, a));
   probe(*component, parameters);
 

@@ -2,6 +2,7 @@
 
 #include <tinyxml2.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -35,7 +36,9 @@ void describe(XMLElement* e, const VariableInfo& v) {
   e->SetAttribute("valueReference", v.valueRef);
   if (!v.description.empty()) e->SetAttribute("description", v.description.c_str());
   e->SetAttribute("causality", toString(v.causality));
-  e->SetAttribute("variability", toString(v.variability));
+  // Only Float variables may be continuous (FMI 3.0 §2.4.7.4, FMI 2.0 §2.2.7): the others are discrete.
+  const bool discrete = v.type != VariableType::float64 && v.variability == Variability::continuous;
+  e->SetAttribute("variability", discrete ? "discrete" : toString(v.variability));
   // Inputs take no `initial` (their start is always used); the others say how start is read.
   if (v.causality != Causality::input) e->SetAttribute("initial", toString(v.initial));
 }
@@ -81,6 +84,7 @@ class Writer {
     }
 
     unitDefinitions(root);
+    typeDefinitions(root);
     XMLElement* categories = child(root, "LogCategories");
     for (const char* c : kLogCategories) child(categories, "Category")->SetAttribute("name", c);
     XMLElement* experiment = child(root, "DefaultExperiment");
@@ -105,6 +109,7 @@ class Writer {
   void unitDefinitions(XMLElement* root) {
     std::map<std::string, BaseUnit> units;
     for (const auto& v : info_.variables) {
+      if (v.type != VariableType::float64) continue;  // FMI gives units to Float variables only
       try {
         units.emplace(v.unit, baseUnitOf(v.unit));
       } catch (const std::invalid_argument& e) {
@@ -122,22 +127,61 @@ class Writer {
     }
   }
 
+  // One enumeration type per Enumeration variable, named after it (type and variable names are
+  // separate name spaces).
+  void typeDefinitions(XMLElement* root) {
+    XMLElement* definitions = nullptr;
+    for (const auto& v : info_.variables) {
+      if (v.type != VariableType::enumeration) continue;
+      if (definitions == nullptr) definitions = child(root, "TypeDefinitions");
+      XMLElement* type = child(definitions, fmi3_ ? "EnumerationType" : "SimpleType");
+      type->SetAttribute("name", v.name.c_str());
+      XMLElement* items = fmi3_ ? type : child(type, "Enumeration");
+      for (const auto& item : v.items) {
+        XMLElement* e = child(items, "Item");
+        e->SetAttribute("name", item.name.c_str());
+        e->SetAttribute("value", std::to_string(item.value).c_str());
+        if (!item.description.empty()) e->SetAttribute("description", item.description.c_str());
+      }
+    }
+  }
+
+  // The element of a variable's type: FMI 3.0 Float64/Int64/Boolean/String/Enumeration, FMI 2.0
+  // Real/Integer/Boolean/String/Enumeration (an FMI 2.0 Integer has 32 bits; the component checks its
+  // values against that range when they are set through fmi2SetInteger).
+  const char* typeElement(VariableType t) const {
+    switch (t) {
+      case VariableType::float64: return fmi3_ ? "Float64" : "Real";
+      case VariableType::int64: return fmi3_ ? "Int64" : "Integer";
+      case VariableType::boolean: return "Boolean";
+      case VariableType::string: return "String";
+      case VariableType::enumeration: return "Enumeration";
+    }
+    return "?";
+  }
+
   void modelVariables(XMLElement* root) {
     XMLElement* list = child(root, "ModelVariables");
     for (const auto& v : info_.variables) {
       const bool hasStart = v.causality == Causality::input || v.initial == Initial::exact;
-      const std::string start = number(startValue(v, in_.parameters));
-      if (fmi3_) {
-        XMLElement* e = child(list, "Float64");
-        describe(e, v);
-        e->SetAttribute("unit", v.unit.c_str());
-        if (hasStart) e->SetAttribute("start", start.c_str());
-      } else {
-        XMLElement* e = child(list, "ScalarVariable");
-        describe(e, v);
-        XMLElement* real = child(e, "Real");
-        real->SetAttribute("unit", v.unit.c_str());
-        if (hasStart) real->SetAttribute("start", start.c_str());
+      const Value value = startValue(v, in_.parameters);
+      XMLElement* e = fmi3_ ? child(list, typeElement(v.type)) : child(list, "ScalarVariable");
+      describe(e, v);
+      XMLElement* typed = fmi3_ ? e : child(e, typeElement(v.type));
+      if (v.type == VariableType::float64) typed->SetAttribute("unit", v.unit.c_str());
+      if (v.type == VariableType::enumeration) typed->SetAttribute("declaredType", v.name.c_str());
+      if (hasStart) {
+        if (const double* x = std::get_if<double>(&value)) {
+          typed->SetAttribute("start", number(*x).c_str());
+        } else if (const std::int64_t* n = std::get_if<std::int64_t>(&value)) {
+          typed->SetAttribute("start", std::to_string(*n).c_str());
+        } else if (const bool* b = std::get_if<bool>(&value)) {
+          typed->SetAttribute("start", *b ? "true" : "false");
+        } else if (fmi3_) {
+          child(typed, "Start")->SetAttribute("value", std::get<std::string>(value).c_str());
+        } else {
+          typed->SetAttribute("start", std::get<std::string>(value).c_str());
+        }
       }
       index_[v.valueRef] = ++count_;
     }

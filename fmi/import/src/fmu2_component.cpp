@@ -2,6 +2,8 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
+#include <vector>
 
 #include "fmu_components.hpp"
 #include "mechsim/fmi/fmi2.h"
@@ -60,6 +62,19 @@ class Fmu2Component final : public FmuComponent {
     terminate_ = b.function<fmi2ComponentFunction>("fmi2Terminate");
     get_ = b.function<fmi2GetRealFunction>("fmi2GetReal");
     set_ = b.function<fmi2SetRealFunction>("fmi2SetReal");
+    const auto& types = this->description().types;
+    if (types.count(VariableType::int64) + types.count(VariableType::enumeration) > 0) {
+      getInteger_ = b.function<fmi2GetIntegerFunction>("fmi2GetInteger");
+      setInteger_ = b.function<fmi2SetIntegerFunction>("fmi2SetInteger");
+    }
+    if (types.count(VariableType::boolean) > 0) {
+      getBoolean_ = b.function<fmi2GetBooleanFunction>("fmi2GetBoolean");
+      setBoolean_ = b.function<fmi2SetBooleanFunction>("fmi2SetBoolean");
+    }
+    if (types.count(VariableType::string) > 0) {
+      getString_ = b.function<fmi2GetStringFunction>("fmi2GetString");
+      setString_ = b.function<fmi2SetStringFunction>("fmi2SetString");
+    }
     doStep_ = b.function<fmi2DoStepFunction>("fmi2DoStep");
     booleanStatus_ = b.function<fmi2GetBooleanStatusFunction>("fmi2GetBooleanStatus");
     if (info().canGetAndSetState) {
@@ -98,6 +113,53 @@ class Fmu2Component final : public FmuComponent {
     if (succeeded(s)) s = finish("fmi2EnterInitializationMode", enterInitialization_(instance_));
     if (succeeded(s)) phase_ = initialization;
     return s;
+  }
+
+  // FMI 2.0 Integer and Enumeration values are 32-bit ints, its Booleans ints (FMI 2.0 §3.2.2).
+  Status setInt64(const ValueRef* refs, std::size_t count, const std::int64_t* values) noexcept override {
+    if (!admit("setInt64", kSettable) || !ofType("setInt64", refs, count, VariableType::int64, VariableType::enumeration) ||
+        !validItems("setInt64", refs, count, values) || !reserve(count))
+      return Status::error;
+    for (std::size_t k = 0; k < count; ++k) {
+      if (values[k] < std::numeric_limits<fmi2Integer>::min() || values[k] > std::numeric_limits<fmi2Integer>::max())
+        return refuse("setInt64: " + std::to_string(values[k]) + " for #" + std::to_string(refs[k]) +
+                      " is beyond the 32 bits of an FMI 2.0 Integer");
+      integers_[k] = static_cast<fmi2Integer>(values[k]);
+    }
+    return finish("fmi2SetInteger", setInteger_(instance_, refs, count, integers_.data()));
+  }
+  Status getInt64(const ValueRef* refs, std::size_t count, std::int64_t* values) noexcept override {
+    if (!admit("getInt64", kReadable) || !ofType("getInt64", refs, count, VariableType::int64, VariableType::enumeration) ||
+        !reserve(count))
+      return Status::error;
+    const Status s = finish("fmi2GetInteger", getInteger_(instance_, refs, count, integers_.data()));
+    for (std::size_t k = 0; k < count && succeeded(s); ++k) values[k] = integers_[k];
+    return s;
+  }
+  Status setBoolean(const ValueRef* refs, std::size_t count, const bool* values) noexcept override {
+    if (!admit("setBoolean", kSettable) || !ofType("setBoolean", refs, count, VariableType::boolean, VariableType::boolean) ||
+        !reserve(count))
+      return Status::error;
+    for (std::size_t k = 0; k < count; ++k) integers_[k] = values[k] ? fmi2True : fmi2False;
+    return finish("fmi2SetBoolean", setBoolean_(instance_, refs, count, integers_.data()));
+  }
+  Status getBoolean(const ValueRef* refs, std::size_t count, bool* values) noexcept override {
+    if (!admit("getBoolean", kReadable) || !ofType("getBoolean", refs, count, VariableType::boolean, VariableType::boolean) ||
+        !reserve(count))
+      return Status::error;
+    const Status s = finish("fmi2GetBoolean", getBoolean_(instance_, refs, count, integers_.data()));
+    for (std::size_t k = 0; k < count && succeeded(s); ++k) values[k] = integers_[k] != fmi2False;
+    return s;
+  }
+  Status setString(const ValueRef* refs, std::size_t count, const char* const* values) noexcept override {
+    if (!admit("setString", kSettable) || !ofType("setString", refs, count, VariableType::string, VariableType::string))
+      return Status::error;
+    return finish("fmi2SetString", setString_(instance_, refs, count, values));
+  }
+  Status getString(const ValueRef* refs, std::size_t count, const char** values) noexcept override {
+    if (!admit("getString", kReadable) || !ofType("getString", refs, count, VariableType::string, VariableType::string))
+      return Status::error;
+    return finish("fmi2GetString", getString_(instance_, refs, count, values));
   }
 
   Status exitInitialization() noexcept override {
@@ -170,6 +232,23 @@ class Fmu2Component final : public FmuComponent {
   fmi2ComponentFunction* terminate_ = nullptr;
   fmi2GetRealFunction* get_ = nullptr;
   fmi2SetRealFunction* set_ = nullptr;
+  fmi2GetIntegerFunction* getInteger_ = nullptr;
+  fmi2SetIntegerFunction* setInteger_ = nullptr;
+  fmi2GetBooleanFunction* getBoolean_ = nullptr;
+  fmi2SetBooleanFunction* setBoolean_ = nullptr;
+  fmi2GetStringFunction* getString_ = nullptr;
+  fmi2SetStringFunction* setString_ = nullptr;
+  std::vector<fmi2Integer> integers_;  // Integer and Boolean values in FMI 2.0's int
+
+  bool reserve(std::size_t count) noexcept {
+    try {
+      if (integers_.size() < count) integers_.resize(count);
+      return true;
+    } catch (...) {
+      refuse("out of memory");
+      return false;
+    }
+  }
   fmi2DoStepFunction* doStep_ = nullptr;
   fmi2GetBooleanStatusFunction* booleanStatus_ = nullptr;
   fmi2GetFMUstateFunction* getState_ = nullptr;

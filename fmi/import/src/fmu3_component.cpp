@@ -26,6 +26,19 @@ class Fmu3Component final : public FmuComponent {
     terminate_ = b.function<fmi3InstanceFunction>("fmi3Terminate");
     get_ = b.function<fmi3GetFloat64Function>("fmi3GetFloat64");
     set_ = b.function<fmi3SetFloat64Function>("fmi3SetFloat64");
+    const auto& types = this->description().types;
+    if (types.count(VariableType::int64) + types.count(VariableType::enumeration) > 0) {
+      getInt64_ = b.function<fmi3GetInt64Function>("fmi3GetInt64");
+      setInt64_ = b.function<fmi3SetInt64Function>("fmi3SetInt64");
+    }
+    if (types.count(VariableType::boolean) > 0) {
+      getBoolean_ = b.function<fmi3GetBooleanFunction>("fmi3GetBoolean");
+      setBoolean_ = b.function<fmi3SetBooleanFunction>("fmi3SetBoolean");
+    }
+    if (types.count(VariableType::string) > 0) {
+      getString_ = b.function<fmi3GetStringFunction>("fmi3GetString");
+      setString_ = b.function<fmi3SetStringFunction>("fmi3SetString");
+    }
     doStep_ = b.function<fmi3DoStepFunction>("fmi3DoStep");
     if (info().canGetAndSetState) {
       getState_ = b.function<fmi3GetFMUStateFunction>("fmi3GetFMUState");
@@ -57,6 +70,39 @@ class Fmu3Component final : public FmuComponent {
   Status getReal(const ValueRef* refs, std::size_t count, double* values) noexcept override {
     if (!admit("getReal", kReadable)) return Status::error;
     return finish("fmi3GetFloat64", get_(instance_, refs, count, values, count));
+  }
+
+  // Enumerations go through fmi3Get/SetInt64 (FMI 3.0 §2.4.7.4); fmi3Boolean is bool.
+  Status setInt64(const ValueRef* refs, std::size_t count, const std::int64_t* values) noexcept override {
+    if (!admit("setInt64", kSettable) || !ofType("setInt64", refs, count, VariableType::int64, VariableType::enumeration) ||
+        !validItems("setInt64", refs, count, values))
+      return Status::error;
+    return finish("fmi3SetInt64", setInt64_(instance_, refs, count, values, count));
+  }
+  Status getInt64(const ValueRef* refs, std::size_t count, std::int64_t* values) noexcept override {
+    if (!admit("getInt64", kReadable) || !ofType("getInt64", refs, count, VariableType::int64, VariableType::enumeration))
+      return Status::error;
+    return finish("fmi3GetInt64", getInt64_(instance_, refs, count, values, count));
+  }
+  Status setBoolean(const ValueRef* refs, std::size_t count, const bool* values) noexcept override {
+    if (!admit("setBoolean", kSettable) || !ofType("setBoolean", refs, count, VariableType::boolean, VariableType::boolean))
+      return Status::error;
+    return finish("fmi3SetBoolean", setBoolean_(instance_, refs, count, values, count));
+  }
+  Status getBoolean(const ValueRef* refs, std::size_t count, bool* values) noexcept override {
+    if (!admit("getBoolean", kReadable) || !ofType("getBoolean", refs, count, VariableType::boolean, VariableType::boolean))
+      return Status::error;
+    return finish("fmi3GetBoolean", getBoolean_(instance_, refs, count, values, count));
+  }
+  Status setString(const ValueRef* refs, std::size_t count, const char* const* values) noexcept override {
+    if (!admit("setString", kSettable) || !ofType("setString", refs, count, VariableType::string, VariableType::string))
+      return Status::error;
+    return finish("fmi3SetString", setString_(instance_, refs, count, values, count));
+  }
+  Status getString(const ValueRef* refs, std::size_t count, const char** values) noexcept override {
+    if (!admit("getString", kReadable) || !ofType("getString", refs, count, VariableType::string, VariableType::string))
+      return Status::error;
+    return finish("fmi3GetString", getString_(instance_, refs, count, values, count));
   }
 
   Status enterInitialization(double tolerance, double startTime, double stopTime) noexcept override {
@@ -133,6 +179,12 @@ class Fmu3Component final : public FmuComponent {
   fmi3InstanceFunction* terminate_ = nullptr;
   fmi3GetFloat64Function* get_ = nullptr;
   fmi3SetFloat64Function* set_ = nullptr;
+  fmi3GetInt64Function* getInt64_ = nullptr;
+  fmi3SetInt64Function* setInt64_ = nullptr;
+  fmi3GetBooleanFunction* getBoolean_ = nullptr;
+  fmi3SetBooleanFunction* setBoolean_ = nullptr;
+  fmi3GetStringFunction* getString_ = nullptr;
+  fmi3SetStringFunction* setString_ = nullptr;
   fmi3DoStepFunction* doStep_ = nullptr;
   fmi3GetFMUStateFunction* getState_ = nullptr;
   fmi3SetFMUStateFunction* setState_ = nullptr;

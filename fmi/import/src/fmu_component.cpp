@@ -1,5 +1,7 @@
 #include "fmu_component.hpp"
 
+#include "mechsim/value.hpp"
+
 #include <cmath>
 #include <cstring>
 
@@ -84,6 +86,39 @@ bool FmuComponent::finite(const ValueRef* refs, std::size_t count, const double*
     }
     return false;
   }
+  return true;
+}
+
+bool FmuComponent::ofType(const char* call, const ValueRef* refs, std::size_t count, VariableType a,
+                          VariableType b) noexcept {
+  for (std::size_t k = 0; k < count; ++k) {
+    const VariableInfo* v = nullptr;
+    for (const auto& candidate : description_.info.variables)
+      if (candidate.valueRef == refs[k]) v = &candidate;
+    if (v != nullptr && (v->type == a || v->type == b)) continue;
+    try {
+      refuse(std::string(call) + ": " +
+             (v == nullptr ? "#" + std::to_string(refs[k]) + " is no variable the host exchanges"
+                           : "'" + v->name + "' is " + toString(v->type)));
+    } catch (...) {
+    }
+    return false;
+  }
+  return true;
+}
+
+bool FmuComponent::validItems(const char* call, const ValueRef* refs, std::size_t count,
+                              const std::int64_t* values) noexcept {
+  for (std::size_t k = 0; k < count; ++k)
+    for (const auto& v : description_.info.variables)
+      if (v.valueRef == refs[k] && v.type == VariableType::enumeration && findItem(v, values[k]) == nullptr) {
+        try {
+          refuse(std::string(call) + ": " + std::to_string(values[k]) + " is no item of Enumeration '" + v.name +
+                 "' (" + itemNames(v) + ")");
+        } catch (...) {
+        }
+        return false;
+      }
   return true;
 }
 

@@ -4,13 +4,14 @@
 //
 // Phases and the Component calls each admits (anything else is refused before it reaches the FMU, so
 // the FMU only sees calls its state machine allows, FMI 3.0 §2.3 / FMI 2.0 §4.2.4):
-//   instantiated    setReal, enterInitialization
-//   initialization  setReal, getReal, exitInitialization
-//   stepping        setReal, getReal, doStep, terminate, saveState, restoreState
-//   stepFailed      getReal, terminate, restoreState      (FMI 2.0 after a discarded doStep)
-//   error           getReal, restoreState, terminate (no FMI call: the standard allows none)
+//   instantiated    set, enterInitialization
+//   initialization  set, get, exitInitialization
+//   stepping        set, get, doStep, terminate, saveState, restoreState
+//   stepFailed      get, terminate, restoreState      (FMI 2.0 after a discarded doStep)
+//   error           get, restoreState, terminate (no FMI call: the standard allows none)
 //   fatal           terminate (no FMI call); the instance is not even freed, as the standard says
-//   terminated      getReal
+//   terminated      get
+// (set and get: any of the typed pairs, setReal/getReal ... setString/getString.)
 #include <string>
 
 #include "mechsim/component.hpp"
@@ -67,6 +68,11 @@ class FmuComponent : public Component {
   Status refuse(const std::string& message) noexcept;
   // NaN and Inf are refused before they reach the FMU, as the Component contract requires.
   bool finite(const ValueRef* refs, std::size_t count, const double* values) noexcept;
+  // True if every reference is a variable of type `a` or `b`; otherwise the message names the first
+  // that is not, and its type. (A typed call reaches the FMU only with references of its type.)
+  bool ofType(const char* call, const ValueRef* refs, std::size_t count, VariableType a, VariableType b) noexcept;
+  // Enumeration values that are none of the items are refused like NaN.
+  bool validItems(const char* call, const ValueRef* refs, std::size_t count, const std::int64_t* values) noexcept;
   // The message to throw when instantiation returned NULL.
   std::string instantiationFailed(const char* function) const;
   // "terminate" in the error and fatal phases: the standard allows no call; nothing is left to do.

@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -17,10 +18,20 @@ namespace {
 
 using tinyxml2::XMLElement;
 
-// FMI 3.0 variable elements other than Float64 (FMI 3.0 §2.4.7); all are ignored.
-const std::set<std::string> kOtherTypes3 = {"Float32", "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64",
-                                            "UInt64", "Boolean", "String", "Binary", "Enumeration", "Clock"};
-const std::set<std::string> kOtherTypes2 = {"Integer", "Boolean", "String", "Enumeration"};
+// FMI 3.0 variable elements the host does not exchange (FMI 3.0 §2.4.7); they are ignored.
+const std::set<std::string> kOtherTypes3 = {"Float32", "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32",
+                                            "UInt64", "Binary", "Clock"};
+
+// The variable types the host exchanges, by element name: FMI 3.0 Float64/Int64/Boolean/String/
+// Enumeration, FMI 2.0 Real/Integer (an Int64 within 32 bits)/Boolean/String/Enumeration.
+std::optional<VariableType> typeOf(const std::string& element, bool fmi3) {
+  if (element == (fmi3 ? "Float64" : "Real")) return VariableType::float64;
+  if (element == (fmi3 ? "Int64" : "Integer")) return VariableType::int64;
+  if (element == "Boolean") return VariableType::boolean;
+  if (element == "String") return VariableType::string;
+  if (element == "Enumeration") return VariableType::enumeration;
+  return std::nullopt;
+}
 
 class Reader {
  public:
@@ -127,16 +138,16 @@ class DescriptionReader {
       allRefs_.insert(ref);
       variableCount_ = index;
       const std::string causality = r_.text(e, "causality", "local");
-      const bool real = type == (r_.fmi3() ? "Float64" : "Real");
-      if (!real && (r_.fmi3() ? kOtherTypes3 : kOtherTypes2).count(type) == 0)
+      const std::optional<VariableType> known = typeOf(type, r_.fmi3());
+      if (!known && (!r_.fmi3() || kOtherTypes3.count(type) == 0))
         r_.fail(typed, "unknown variable type '" + type + "'");
       if (causality == "independent") continue;
-      if (!real) {
-        ignore(name, type, "the host exchanges only " + std::string(r_.fmi3() ? "Float64" : "Real") + " variables");
+      if (!known) {
+        ignore(name, type, "the host exchanges only Float64, Int64, Boolean, String and Enumeration variables");
         continue;
       }
       if (r_.fmi3() && typed->FirstChildElement("Dimension") != nullptr) {
-        ignore(name, "Float64 array", "the host exchanges only scalar variables");
+        ignore(name, type + " array", "the host exchanges only scalar variables");
         continue;
       }
       if (causality == "structuralParameter") {
@@ -149,8 +160,10 @@ class DescriptionReader {
       v.causality = causalityOf(r_, e, causality);
       v.variability = variabilityOf(r_, e, r_.text(e, "variability", "continuous"));
       v.description = r_.text(e, "description", "");
-      const std::optional<double> start = r_.real(typed, "start");
-      v.start = start.value_or(0.0);
+      v.type = *known;
+      if (v.type == VariableType::enumeration) v.items = items(typed);
+      const bool start = typed->Attribute("start") != nullptr;
+      v.start = startOf(typed, v);
       const std::string initial = r_.text(e, "initial", "");
       if (!initial.empty() && initial != "exact" && initial != "approx" && initial != "calculated")
         r_.fail(e, "initial '" + initial + "' is not exact, approx or calculated");
@@ -159,14 +172,15 @@ class DescriptionReader {
       v.initial = initial == "calculated" || (initial.empty() && !start && v.causality != Causality::input)
                       ? Initial::calculated
                       : Initial::exact;
-      v.unit = r_.text(typed, "unit", "");
-      if (v.unit.empty())
+      v.unit = v.type == VariableType::float64 ? r_.text(typed, "unit", "") : "";
+      if (v.unit.empty() && v.type == VariableType::float64)
         if (const char* declared = typed->Attribute("declaredType"))
           if (auto it = units.find(declared); it != units.end()) v.unit = it->second;
-      if (v.unit.empty()) v.unit = "1";
+      if (v.unit.empty() && v.type == VariableType::float64) v.unit = "1";
       if (auto [it, fresh] = refs_.emplace(ref, name); !fresh && r_.fmi3())
         r_.fail(e, "valueReference " + std::to_string(ref) + " is also that of '" + it->second + "'");
       byIndex_[index] = d_.info.variables.size();
+      d_.types.insert(v.type);
       d_.info.variables.push_back(std::move(v));
     }
   }
@@ -195,6 +209,57 @@ class DescriptionReader {
   }
 
  private:
+  // The items of an Enumeration variable's declared type (FMI 3.0 <EnumerationType>, FMI 2.0
+  // <SimpleType><Enumeration>), with value references resolved against TypeDefinitions once.
+  std::vector<EnumerationItem> items(const XMLElement* typed) {
+    const char* declared = typed->Attribute("declaredType");
+    if (declared == nullptr) r_.fail(typed, "an Enumeration needs a declaredType");
+    const XMLElement* types = typed->GetDocument()->RootElement()->FirstChildElement("TypeDefinitions");
+    for (const XMLElement* t = types ? types->FirstChildElement() : nullptr; t; t = t->NextSiblingElement()) {
+      const char* name = t->Attribute("name");
+      if (name == nullptr || std::strcmp(name, declared) != 0) continue;
+      const XMLElement* list = r_.fmi3() ? t : t->FirstChildElement("Enumeration");
+      if (list == nullptr || (r_.fmi3() && std::strcmp(t->Name(), "EnumerationType") != 0))
+        r_.fail(typed, std::string("declaredType '") + declared + "' is no enumeration type");
+      std::vector<EnumerationItem> result;
+      for (const XMLElement* i = list->FirstChildElement("Item"); i; i = i->NextSiblingElement("Item"))
+        result.push_back({r_.text(i, "name"), integer(i, "value", r_.text(i, "value")), r_.text(i, "description", "")});
+      if (result.empty()) r_.fail(t, "an enumeration type needs at least one <Item>");
+      return result;
+    }
+    r_.fail(typed, std::string("declaredType '") + declared + "' is not in <TypeDefinitions>");
+  }
+
+  std::int64_t integer(const XMLElement* e, const char* attribute, const std::string& text) const {
+    std::int64_t n = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), n);
+    if (text.empty() || error != std::errc() || end != text.data() + text.size())
+      r_.fail(e, std::string("attribute '") + attribute + "': '" + text + "' is not a whole number");
+    return n;
+  }
+
+  Value startOf(const XMLElement* typed, const VariableInfo& v) const {
+    const char* text = typed->Attribute("start");
+    if (v.type == VariableType::string) {
+      // FMI 3.0 gives a String's start as a <Start value="..."/> child, FMI 2.0 as an attribute.
+      const XMLElement* child = typed->FirstChildElement("Start");
+      if (child != nullptr) text = child->Attribute("value");
+      return std::string(text != nullptr ? text : "");
+    }
+    if (text == nullptr) {
+      if (v.type == VariableType::float64) return 0.0;
+      if (v.type == VariableType::boolean) return false;
+      return v.type == VariableType::enumeration ? v.items.front().value : std::int64_t{0};
+    }
+    if (v.type == VariableType::float64) return *r_.real(typed, "start");
+    if (v.type == VariableType::boolean) {
+      const std::string b = text;
+      if (b != "true" && b != "false" && b != "1" && b != "0") r_.fail(typed, "start '" + b + "' is not a Boolean");
+      return b == "true" || b == "1";
+    }
+    return integer(typed, "start", text);
+  }
+
   void ignore(const std::string& name, const std::string& type, const std::string& reason) {
     d_.ignored.push_back({name, type, reason});
   }

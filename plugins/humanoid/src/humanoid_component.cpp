@@ -98,7 +98,9 @@ void ContactMonitors::set(const Eigen::Vector3d& zmpPoint, bool normal, bool ins
 }
 
 void HumanoidComponent::declareModelParameters() {
-  addParameter("parameter_set", &parameterSet_, "1", "0 = default (physical mode), 1 = thesis (thesis mode)");
+  asEnumeration(addParameter("parameter_set", &parameterSet_,
+                             "named parameter set: default (physical mode), thesis (thesis mode)"),
+                itemsNamed(parameterSetNames()));
   const HumanoidParameters defaults = HumanoidParameters::defaults();
   keys_.reserve(std::size(kKeys));
   for (const KeySpec& k : kKeys) keys_.push_back({k.name, k.get(defaults)});
@@ -107,8 +109,6 @@ void HumanoidComponent::declareModelParameters() {
 }
 
 HumanoidParameters HumanoidComponent::modelParameters() const {
-  if (parameterSet_ != std::floor(parameterSet_))
-    throw core::InvalidInputError("parameter 'parameter_set' must be an integer index");
   HumanoidParameters p = parameterSet(static_cast<int>(parameterSet_));
   const HumanoidParameters base = p;
   // mass.total first: explicit keys win over its scaling (humanoid.md §6.6).
@@ -157,10 +157,10 @@ void HumanoidComponent::declareContactMonitors(ContactMonitors& m, const std::st
           {addOutput("zmp.x", &m.zmp[0], "m", zmpDescription, dependsOn),
            addOutput("zmp.y", &m.zmp[1], "m", zmpDescription, dependsOn),
            addOutput("zmp.z", &m.zmp[2], "m", zmpDescription, dependsOn)});
-  addOutput("weld.normal_positive", &m.normalPositive, "1", normalDescription, dependsOn);
-  addOutput("weld.cop_inside_sole", &m.copInsideSole, "1", "1 if the ZMP lies inside the sole rectangle", dependsOn);
-  addOutput("weld.within_friction", &m.withinFriction, "1", "1 if |f_t| <= contact.friction f_n", dependsOn);
-  addOutput("weld.holds", &m.holds, "1", "1 if all three hold: the weld would hold in reality", dependsOn);
+  addOutput("weld.normal_positive", &m.normalPositive, normalDescription, dependsOn);
+  addOutput("weld.cop_inside_sole", &m.copInsideSole, "true if the ZMP lies inside the sole rectangle", dependsOn);
+  addOutput("weld.within_friction", &m.withinFriction, "true if |f_t| <= contact.friction f_n", dependsOn);
+  addOutput("weld.holds", &m.holds, "true if all three hold: the weld would hold in reality", dependsOn);
 }
 
 }  // namespace mechsim::humanoid_plugin

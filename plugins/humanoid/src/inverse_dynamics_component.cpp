@@ -46,9 +46,9 @@ InverseDynamicsComponent::InverseDynamicsComponent()
     addPort(std::string(s ? "right" : "left") + ".ground", Causality::output, w);
   }
   declareContactMonitors(monitors_, "ZMP = centre of pressure of the stance foot (world)",
-                         "1 if the stance normal force is > 0", in);
-  addOutput("zmp.defined", &zmpDefined_, "1",
-            "1 if a ZMP exists (some stance foot has a normal force > contact.min_normal_force); 0: zmp.* is the "
+                         "true if the stance normal force is > 0", in);
+  addOutput("zmp.defined", &zmpDefined_,
+            "true if a ZMP exists (some stance foot has a normal force > contact.min_normal_force); false: zmp.* is the "
             "mean stance sole point S (the pelvis point c on the ground without a stance foot), not a ZMP",
             in);
 }

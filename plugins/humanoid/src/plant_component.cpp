@@ -56,7 +56,7 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
                           contact));
   addPort("ground", Causality::output, w);
   declareContactMonitors(monitors_, "ZMP = centre of pressure of the stance foot (world); see zmp.defined",
-                         "1 if the stance normal force is > contact.min_normal_force", contact);
+                         "true if the stance normal force is > contact.min_normal_force", contact);
   addPort("stance", Causality::output,
           {addOutput("left.stance", &stance_[0], "1", "1 while the left foot is welded", init),
            addOutput("right.stance", &stance_[1], "1", "1 while the right foot is welded", init)});
@@ -64,8 +64,8 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
   addOutput("quat_norm_error", &normError_, "1", "|quat| - 1 (kept by the kinematics)", init);
   addOutput("energy", &energy_, "J", "kinetic + potential energy", init);
   addOutput("impact_velocity", &impact_, "m/s", "|J nu-| at the last support exchange", init);
-  addOutput("zmp.defined", &zmpDefined_, "1",
-            "1 if a ZMP exists (stance normal force > contact.min_normal_force); 0: zmp.* is the stance sole point S "
+  addOutput("zmp.defined", &zmpDefined_,
+            "true if a ZMP exists (stance normal force > contact.min_normal_force); false: zmp.* is the stance sole point S "
             "(the pelvis point c on the ground in flight), not a ZMP",
             contact);
   addOutput("init.velocity_projection", &initVelocityProjection_, "m/s",

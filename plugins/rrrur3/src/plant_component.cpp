@@ -16,8 +16,8 @@ PlantComponent::PlantComponent() : Rrrur3Component(kKind, kDescription) {
     addParameter(std::string(c < 6 ? "initial." : "initial_rate.") + task[c % 6], &initial_[c],
                  c < 3 ? "m" : c < 6 ? "rad" : c < 9 ? "m/s" : "rad/s",
                  "initial platform task coordinate (Z-Y-Z) or its rate; assembled by IK on the branch codes");
-  addParameter("restart_on_input_change", &restartOnInputChange_, "1",
-               "0: IDA integrates through the held-torque steps (default); 1: re-initialise it consistently "
+  addParameter("restart_on_input_change", &restartOnInputChange_,
+               "false: IDA integrates through the held-torque steps (default); true: re-initialise it consistently "
                "whenever the torques change (rrrur3.md §8.4; trocar: 1.6x the CPU time, platform within 4e-7 m)");
   declareExternalLoad();
   std::vector<ValueRef> tau;
@@ -54,7 +54,7 @@ void PlantComponent::onEnterInitialization(double tolerance, double, double) {
   tolerance_ = tolerance;
   rrrur3::PlantOptions options;
   if (tolerance > 0.0) options.relativeTolerance = tolerance;
-  options.restartOnInputChange = restartOnInputChange_ != 0.0;
+  options.restartOnInputChange = restartOnInputChange_;
   options.jacobianReuseCjChange = jacobianReuse_;
   plant_ = std::make_unique<rrrur3::Plant>(model(), options);
 }

@@ -42,8 +42,9 @@ Rrrur3Component::Rrrur3Component(std::string kind, std::string description)
 }
 
 void Rrrur3Component::declareModelParameters() {
-  addParameter("parameter_set", &parameterSet_, "1",
-               "0 = default (rrrur3.md §4.3), 1 = thesis (printed z57, G5 at centre)");
+  asEnumeration(addParameter("parameter_set", &parameterSet_,
+                             "named parameter set: default (rrrur3.md §4.3), thesis (printed z57, G5 at centre)"),
+                itemsNamed(rrrur3::Parameters::setNames()));
   const rrrur3::Parameters defaults = rrrur3::Parameters::named("default");
   parameterNames_ = kModelParameters;
   parameterValues_.resize(parameterNames_.size());  // sized once: variables bind to its elements
@@ -57,7 +58,7 @@ void Rrrur3Component::declareModelParameters() {
 
 void Rrrur3Component::declareBranchCodes() {
   for (int i = 0; i < rrrur3::kChains; ++i)
-    addParameter("chain" + std::to_string(i + 1) + ".code", &codes_[i], "1",
+    addParameter("chain" + std::to_string(i + 1) + ".code", &codes_[i],
                  "assembly branch code 4 b_A + 2 b_U + b_E (0..7, rrrur3.md §5.2), default 0");
 }
 
@@ -83,17 +84,13 @@ void Rrrur3Component::declareExternalLoad() {
 }
 
 void Rrrur3Component::buildModel() {
-  const auto& sets = rrrur3::Parameters::setNames();
-  const double index = parameterSet_;
-  if (!(index >= 0 && index < static_cast<double>(sets.size())) || index != std::floor(index))
-    throw core::InvalidInputError("parameter 'parameter_set' must be 0 (default) or 1 (thesis), got " +
-                                  std::to_string(index));
-  rrrur3::Parameters p = rrrur3::Parameters::named(sets[static_cast<std::size_t>(index)]);
+  // parameter_set is an Enumeration of the set names: setInt64 admits only its items.
+  rrrur3::Parameters p = rrrur3::Parameters::named(rrrur3::Parameters::setNames()[static_cast<std::size_t>(parameterSet_)]);
   for (std::size_t k = 0; k < parameterNames_.size(); ++k)
     if (parameterValues_[k] != defaultValues_[k]) p.set(parameterNames_[k], parameterValues_[k]);
   for (int i = 0; i < rrrur3::kChains; ++i)
-    if (!(codes_[i] >= 0 && codes_[i] <= 7 && codes_[i] == std::floor(codes_[i])))
-      throw core::InvalidInputError("parameter 'chain" + std::to_string(i + 1) + ".code' must be an integer 0..7");
+    if (!(codes_[i] >= 0 && codes_[i] <= 7))
+      throw core::InvalidInputError("parameter 'chain" + std::to_string(i + 1) + ".code' must be 0..7");
   model_ = std::make_unique<rrrur3::Model>(p);
 }
 

@@ -18,9 +18,11 @@ class InverseDynamicsComponent final : public ModelComponent {
   InverseDynamicsComponent()
       : ModelComponent("rus6.inverse_dynamics", "rus6 inverse dynamics: platform motion and tool loads -> actuator torques",
                        {"f_t", "m_t"}) {
-    addParameter("formulation", &formulation_, "1",
-                 "0 = production path (rus6.md §6.3), 1 = the thesis's 78x78 Newton-Euler system (rus6.md §6.2)");
-    addParameter("u_moment_axis", &uAxis_, "1", "U-joint moment axis: 0 = correct (y7), 1 = thesis (y8; formulation 1 only)");
+    asEnumeration(addParameter("formulation", &formulation_, "inverse dynamics formulation"),
+                  {{"production", 0, "the production path (rus6.md §6.3)"},
+                   {"thesis", 1, "the thesis's 78x78 Newton-Euler system (rus6.md §6.2)"}});
+    asEnumeration(addParameter("u_moment_axis", &uAxis_, "U-joint moment axis"),
+                  {{"correct", 0, "y7"}, {"thesis", 1, "y8 (formulation thesis only)"}});
     const char* units[3][2] = {{"m", "rad"}, {"m/s", "rad/s"}, {"m/s2", "rad/s2"}};
     const char* suffix[3] = {"", "_dot", "_ddot"};
     const char* ports[3] = {"pose", "velocity", "acceleration"};
@@ -53,11 +55,8 @@ class InverseDynamicsComponent final : public ModelComponent {
  private:
   void onEnterInitialization(double tolerance, double startTime, double stopTime) override {
     ModelComponent::onEnterInitialization(tolerance, startTime, stopTime);
-    if (formulation_ != 0 && formulation_ != 1)
-      throw core::InvalidInputError("parameter 'formulation' must be 0 (production) or 1 (thesis 78x78)");
-    if (uAxis_ != 0 && uAxis_ != 1) throw core::InvalidInputError("parameter 'u_moment_axis' must be 0 or 1");
     if (uAxis_ == 1 && formulation_ == 0)
-      throw core::InvalidInputError("parameter 'u_moment_axis' = 1 (thesis) needs 'formulation' = 1 (78x78 system)");
+      throw core::InvalidInputError("parameter 'u_moment_axis' = thesis needs 'formulation' = thesis (78x78 system)");
     thesis_ = std::make_unique<rus6::ThesisDynamics>(uAxis_ == 1 ? rus6::UMomentAxis::thesis : rus6::UMomentAxis::correct);
   }
   void evaluateOutputs() override {
@@ -71,7 +70,7 @@ class InverseDynamicsComponent final : public ModelComponent {
   }
   void step(double, double) override {}
 
-  double formulation_ = 0, uAxis_ = 0;
+  std::int64_t formulation_ = 0, uAxis_ = 0;
   // Start values: at rest at the home pose (0, 0, 0.3) m, inside the workspace.
   rus6::Vector6d task_[3] = {rus6::thesisStartPose(), rus6::Vector6d::Zero(), rus6::Vector6d::Zero()};
   rus6::ToolLoad load_;

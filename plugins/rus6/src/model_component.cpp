@@ -37,16 +37,18 @@ ModelComponent::ModelComponent(std::string kind, std::string description, const 
     if (!everyLeg && !listed(excluded, name)) names_.push_back(name);
   }
   values_.resize(names_.size());
-  addParameter("parameter_set", &parameterSet_, "1", "named parameter set: 0 = default, 1 = thesis (rus6.md §4.6)");
+  asEnumeration(addParameter("parameter_set", &parameterSet_, "named parameter set (rus6.md §4.6)"),
+                itemsNamed(rus6::parameterSetNames()));
   for (std::size_t k = 0; k < names_.size(); ++k) {
     values_[k] = rus6::getParameter(defaults, names_[k]);
     refs_.push_back(addParameter(names_[k], &values_[k], unitOf(names_[k].substr(names_[k].find('.') + 1)),
                                  "rus6 parameter (rus6.md §4); overrides the chosen set when set"));
   }
-  addParameter("assembly_mode", &assemblyMode_, "1", "0 = A (cranks outward), 1 = B (inward), 2 = custom (leg{i}.sigma)");
+  asEnumeration(addParameter("assembly_mode", &assemblyMode_, "assembly branch of every leg (rus6.md §5)"),
+                {{"A", 0, "cranks outward"}, {"B", 1, "cranks inward"}, {"custom", 2, "leg{i}.sigma per leg"}});
   for (int i = 0; i < rus6::kLegs; ++i) {
     sigma_[i] = i % 2 ? -1 : 1;
-    addParameter("leg" + std::to_string(i + 1) + ".sigma", &sigma_[i], "1", "branch sign (+1/-1) for assembly_mode 2");
+    addParameter("leg" + std::to_string(i + 1) + ".sigma", &sigma_[i], "branch sign (+1/-1) for assembly_mode custom");
   }
 }
 
@@ -64,24 +66,18 @@ std::vector<std::string> ModelComponent::jointNames(const char* suffix) {
 }
 
 void ModelComponent::onEnterInitialization(double tolerance, double, double) {
-  const auto& sets = rus6::parameterSetNames();
-  const double index = parameterSet_;
-  if (index != std::floor(index) || index < 0 || index >= static_cast<double>(sets.size()))
-    throw core::InvalidInputError("parameter 'parameter_set' must be 0 (default) or 1 (thesis), got " +
-                                  std::to_string(index));
-  rus6::Parameters p = rus6::parameterSet(sets[static_cast<std::size_t>(index)]);
+  // parameter_set and assembly_mode are Enumerations: setInt64 admits only their items.
+  rus6::Parameters p = rus6::parameterSet(rus6::parameterSetNames()[static_cast<std::size_t>(parameterSet_)]);
   for (std::size_t k = 0; k < names_.size(); ++k)
     if (isExplicitlySet(refs_[k])) rus6::setParameter(p, names_[k], values_[k]);
   if (assemblyMode_ == 0 || assemblyMode_ == 1) {
     branch_ = rus6::assemblyBranch(assemblyMode_ == 0 ? rus6::AssemblyMode::A : rus6::AssemblyMode::B);
-  } else if (assemblyMode_ == 2) {
+  } else {
     for (int i = 0; i < rus6::kLegs; ++i) {
       if (sigma_[i] != 1 && sigma_[i] != -1)
         throw core::InvalidInputError("parameter 'leg" + std::to_string(i + 1) + ".sigma' must be +1 or -1");
       branch_[i] = static_cast<int>(sigma_[i]);
     }
-  } else {
-    throw core::InvalidInputError("parameter 'assembly_mode' must be 0 (A), 1 (B) or 2 (custom)");
   }
   model_ = std::make_unique<rus6::Model>(p);
   tolerance_ = tolerance;

@@ -7,6 +7,7 @@
 // A model parameter the user set (setReal) overrides the chosen set, even with the `default` set's
 // value (its start value); one never set takes the chosen set's value.
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,8 +32,8 @@ class ModelComponent : public sdk::ComponentBase {
   double tolerance() const noexcept { return tolerance_; }
 
  private:
-  double parameterSet_ = 0, assemblyMode_ = 0;
-  std::array<double, rus6::kLegs> sigma_{};
+  std::int64_t parameterSet_ = 0, assemblyMode_ = 0;
+  std::array<std::int64_t, rus6::kLegs> sigma_{};
   std::vector<std::string> names_;
   std::vector<double> values_;
   std::vector<ValueRef> refs_;  // of values_

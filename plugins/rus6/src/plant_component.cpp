@@ -9,7 +9,9 @@
 //
 // A crank may pass its dead centre in free motion (rus6.md §7.7): the branch sign σ_i then changes,
 // and the step that saw it returns a warning naming the leg; the plant never enforces a mode.
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 #include "mechsim/core/error.hpp"
@@ -78,7 +80,7 @@ class PlantComponent final : public ModelComponent {
       const std::string leg = "leg" + std::to_string(i + 1);
       for (int c = 0; c < 3; ++c)
         addLocal(leg + ".F9_w." + "xyz"[c], &lambda_[3 * i + c], "N", "S-joint force rod -> platform, world (lambda)");
-      addLocal(leg + ".branch", &sigma_[i], "1", "current branch sign sigma (the plant never enforces a mode after t0)");
+      addLocal(leg + ".branch", &sigma_[i], "current branch sign sigma (the plant never enforces a mode after t0)");
       addLocal(leg + ".cos_theta8", &cosTheta8_[i], "1", "|cos theta8| (U-joint margin)");
     }
     // Declared last so that earlier value references stay those of version 1.0.
@@ -118,14 +120,14 @@ class PlantComponent final : public ModelComponent {
     heldTau_ = tau_;
     restartPending_ = false;
     pendingY_.resize(0);
-    const rus6::Vector6d before = sigma_;
+    const std::array<std::int64_t, rus6::kLegs> before = sigma_;
     sim_->advanceTo(t + h);
     publish();
     reportBranchChanges(before, t + h);
   }
 
   // Warns (the step's work is kept) naming every leg whose σ_i differs from before the step.
-  void reportBranchChanges(const rus6::Vector6d& before, double t) {
+  void reportBranchChanges(const std::array<std::int64_t, rus6::kLegs>& before, double t) {
     if (sigma_ == before) return;
     std::ostringstream os;
     for (int i = 0; i < rus6::kLegs; ++i)
@@ -183,7 +185,8 @@ class PlantComponent final : public ModelComponent {
   rus6::Monitor monitor_;
   double constraintResidual_ = 0;
   Eigen::Matrix<double, 18, 1> lambda_ = Eigen::Matrix<double, 18, 1>::Zero();
-  rus6::Vector6d sigma_ = rus6::Vector6d::Zero(), cosTheta8_ = rus6::Vector6d::Zero();
+  std::array<std::int64_t, rus6::kLegs> sigma_{};
+  rus6::Vector6d cosTheta8_ = rus6::Vector6d::Zero();
   sdk::SolverStatistics solver_;
   std::unique_ptr<rus6::ForwardSimulation> sim_;
   mutable bool restartPending_ = false;

@@ -1,13 +1,55 @@
 #include "mechsim/sdk/component_base.hpp"
 
+#include "mechsim/value.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <sstream>
+#include <stdexcept>
+#include <type_traits>
 
 namespace mechsim::sdk {
 
 namespace {
+
+// A bound value in the saved state: Strings in texts, the rest in values (an Int64 as its bit
+// pattern, so that every value round-trips).
+void save(const std::variant<double*, std::int64_t*, bool*, std::string*>& storage, ComponentState& state) {
+  std::visit(
+      [&](auto* member) {
+        using T = std::remove_pointer_t<decltype(member)>;
+        if constexpr (std::is_same_v<T, std::string>) {
+          state.texts.push_back(*member);
+        } else if constexpr (std::is_same_v<T, std::int64_t>) {
+          double bits = 0.0;
+          std::memcpy(&bits, member, sizeof bits);
+          state.values.push_back(bits);
+        } else {
+          state.values.push_back(static_cast<double>(*member));
+        }
+      },
+      storage);
+}
+
+void restore(const std::variant<double*, std::int64_t*, bool*, std::string*>& storage, const ComponentState& state,
+             std::size_t& number, std::size_t& text) {
+  std::visit(
+      [&](auto* member) {
+        using T = std::remove_pointer_t<decltype(member)>;
+        if constexpr (std::is_same_v<T, std::string>) {
+          *member = state.texts[text++];
+        } else if constexpr (std::is_same_v<T, std::int64_t>) {
+          std::memcpy(member, &state.values[number++], sizeof *member);
+        } else if constexpr (std::is_same_v<T, bool>) {
+          *member = state.values[number++] != 0.0;
+        } else {
+          *member = state.values[number++];
+        }
+      },
+      storage);
+}
 
 const char* phaseName(int phase) {
   static const char* names[] = {"instantiated", "initialization", "stepping", "terminated", "failed"};
@@ -21,38 +63,65 @@ ComponentBase::ComponentBase(std::string kind, std::string description) {
   info_.description = std::move(description);
 }
 
-ValueRef ComponentBase::add(VariableInfo variable, double* storage) {
+ValueRef ComponentBase::add(VariableInfo variable, Storage storage) {
   variable.valueRef = static_cast<ValueRef>(bindings_.size());
-  variable.start = *storage;
+  std::visit([&](auto* member) { variable.start = Value(*member); }, storage);
   bindings_.push_back({storage, false});
   info_.variables.push_back(std::move(variable));
   return info_.variables.back().valueRef;
 }
 
+ValueRef ComponentBase::asEnumeration(ValueRef ref, std::vector<EnumerationItem> items) {
+  VariableInfo& v = info_.variables.at(ref);
+  if (v.type != VariableType::int64)
+    throw std::invalid_argument("asEnumeration: '" + v.name + "' is " + toString(v.type) + ", not Int64");
+  v.type = VariableType::enumeration;
+  v.items = std::move(items);
+  if (findItem(v, std::get<std::int64_t>(v.start)) == nullptr)
+    throw std::invalid_argument("asEnumeration: the start value of '" + v.name + "' is none of its items");
+  return ref;
+}
+
+VariableInfo ComponentBase::variable(const std::string& name, Causality causality, Variability variability,
+                                     const std::string& unit, const std::string& description, VariableType type) {
+  VariableInfo v;
+  v.name = name;
+  v.causality = causality;
+  v.variability = variability;
+  v.initial = causality == Causality::output || causality == Causality::local ? Initial::calculated : Initial::exact;
+  v.unit = unit;
+  v.description = description;
+  v.type = type;
+  return v;
+}
+
+std::vector<EnumerationItem> ComponentBase::itemsNamed(const std::vector<std::string>& names) {
+  std::vector<EnumerationItem> items;
+  for (const auto& name : names) items.push_back({name, static_cast<std::int64_t>(items.size()), ""});
+  return items;
+}
+
 ValueRef ComponentBase::addParameter(const std::string& name, double* storage, const std::string& unit,
                                      const std::string& description, Variability variability) {
-  return add({0, name, Causality::parameter, variability, Initial::exact, unit, 0.0, description, {}},
-             storage);
+  return add(variable(name, Causality::parameter, variability, unit, description, VariableType::float64), storage);
 }
 
 ValueRef ComponentBase::addInput(const std::string& name, double* storage, const std::string& unit,
                                  const std::string& description) {
-  return add({0, name, Causality::input, Variability::continuous, Initial::exact, unit, 0.0,
-              description, {}},
+  return add(variable(name, Causality::input, Variability::continuous, unit, description, VariableType::float64),
              storage);
 }
 
 ValueRef ComponentBase::addOutput(const std::string& name, double* storage, const std::string& unit,
                                   const std::string& description, std::vector<ValueRef> dependsOn) {
-  return add({0, name, Causality::output, Variability::continuous, Initial::calculated, unit, 0.0,
-              description, std::move(dependsOn)},
-             storage);
+  VariableInfo v = variable(name, Causality::output, Variability::continuous, unit, description, VariableType::float64);
+  v.dependsOn = std::move(dependsOn);
+  return add(std::move(v), storage);
 }
 
 ValueRef ComponentBase::addLocal(const std::string& name, double* storage, const std::string& unit,
                                  const std::string& description) {
-  return add({0, name, Causality::local, Variability::continuous, Initial::calculated, unit, 0.0,
-              description, {}},
+  return add(variable(name, Causality::local, Variability::continuous, unit, description, VariableType::float64),
              storage);
 }
 
@@ -92,36 +161,73 @@ Status ComponentBase::guarded(const char* call, Body&& body) noexcept {
   }
 }
 
-Status ComponentBase::setReal(const ValueRef* refs, std::size_t count, const double* values) noexcept {
+Status ComponentBase::admitSet(const char* call, const ValueRef* refs, std::size_t count, const void* values,
+                               std::size_t storageIndex) noexcept {
   if (phase_ == Phase::terminated || phase_ == Phase::failed)
-    return fail(Status::error, std::string("setReal called in phase '") +
-                                   phaseName(static_cast<int>(phase_)) + "'");
-  if (count > 0 && (refs == nullptr || values == nullptr))
-    return fail(Status::error, "setReal: null array");
-  // Check every element before writing any, so a refused call changes nothing.
+    return fail(Status::error, std::string(call) + " called in phase '" + phaseName(static_cast<int>(phase_)) + "'");
+  if (count > 0 && (refs == nullptr || values == nullptr)) return fail(Status::error, std::string(call) + ": null array");
   for (std::size_t i = 0; i < count; ++i) {
     if (refs[i] >= bindings_.size())
-      return fail(Status::error, "setReal: unknown value reference " + std::to_string(refs[i]));
+      return fail(Status::error, std::string(call) + ": unknown value reference " + std::to_string(refs[i]));
     const VariableInfo& v = info_.variables[refs[i]];
+    if (bindings_[refs[i]].storage.index() != storageIndex)
+      return fail(Status::error, std::string(call) + ": '" + v.name + "' is " + toString(v.type));
     if (v.causality == Causality::output || v.causality == Causality::local)
-      return fail(Status::error, "setReal: '" + v.name + "' is an " + toString(v.causality) +
+      return fail(Status::error, std::string(call) + ": '" + v.name + "' is an " + toString(v.causality) +
                                      " and cannot be set");
-    if (v.causality == Causality::parameter && phase_ == Phase::stepping &&
-        v.variability != Variability::tunable)
-      return fail(Status::error, "setReal: parameter '" + v.name + "' is fixed after initialization");
-    if (!std::isfinite(values[i])) {
-      std::ostringstream os;
-      os << "setReal: non-finite value " << values[i] << " for '" << v.name << "'";
-      return fail(Status::error, os.str());
-    }
+    if (v.causality == Causality::parameter && phase_ == Phase::stepping && v.variability != Variability::tunable)
+      return fail(Status::error, std::string(call) + ": parameter '" + v.name + "' is fixed after initialization");
   }
-  for (std::size_t i = 0; i < count; ++i) {
-    *bindings_[refs[i]].storage = values[i];
-    bindings_[refs[i]].set = true;
+  return Status::ok;
+}
+
+// Checks every element before writing any, so a refused call changes nothing. `check` returns an
+// empty string for a value it accepts, else why not.
+template <class T, class In, class Check>
+Status ComponentBase::set(const char* call, const ValueRef* refs, std::size_t count, const In* values,
+                          Check&& check) noexcept {
+  constexpr std::size_t index = Storage(static_cast<T*>(nullptr)).index();
+  if (Status s = admitSet(call, refs, count, values, index); s != Status::ok) return s;
+  try {
+    for (std::size_t i = 0; i < count; ++i)
+      if (const std::string why = check(info_.variables[refs[i]], values[i]); !why.empty())
+        return fail(Status::error, std::string(call) + ": " + why);
+    for (std::size_t i = 0; i < count; ++i) {
+      *std::get<T*>(bindings_[refs[i]].storage) = values[i];
+      bindings_[refs[i]].set = true;
+    }
+  } catch (const std::exception& e) {  // a string that cannot be copied
+    return fail(Status::error, std::string(call) + ": " + e.what());
   }
   outputsStale_ = true;
   message_.clear();
   return Status::ok;
+}
+
+Status ComponentBase::setReal(const ValueRef* refs, std::size_t count, const double* values) noexcept {
+  return set<double>("setReal", refs, count, values, [](const VariableInfo& v, double x) {
+    if (std::isfinite(x)) return std::string();
+    std::ostringstream os;
+    os << "non-finite value " << x << " for '" << v.name << "'";
+    return os.str();
+  });
+}
+
+Status ComponentBase::setInt64(const ValueRef* refs, std::size_t count, const std::int64_t* values) noexcept {
+  return set<std::int64_t>("setInt64", refs, count, values, [](const VariableInfo& v, std::int64_t n) {
+    if (v.type != VariableType::enumeration || findItem(v, n) != nullptr) return std::string();
+    return std::to_string(n) + " is no item of Enumeration '" + v.name + "' (" + itemNames(v) + ")";
+  });
+}
+
+Status ComponentBase::setBoolean(const ValueRef* refs, std::size_t count, const bool* values) noexcept {
+  return set<bool>("setBoolean", refs, count, values, [](const VariableInfo&, bool) { return std::string(); });
+}
+
+Status ComponentBase::setString(const ValueRef* refs, std::size_t count, const char* const* values) noexcept {
+  return set<std::string>("setString", refs, count, values, [](const VariableInfo& v, const char* text) {
+    return text != nullptr ? std::string() : "null string for '" + v.name + "'";
+  });
 }
 
 Status ComponentBase::refreshOutputs() noexcept {
@@ -131,16 +237,43 @@ Status ComponentBase::refreshOutputs() noexcept {
   return s;
 }
 
-Status ComponentBase::getReal(const ValueRef* refs, std::size_t count, double* values) noexcept {
-  if (count > 0 && (refs == nullptr || values == nullptr))
-    return fail(Status::error, "getReal: null array");
-  for (std::size_t i = 0; i < count; ++i)
+Status ComponentBase::admitGet(const char* call, const ValueRef* refs, std::size_t count, const void* values,
+                               std::size_t storageIndex) noexcept {
+  if (count > 0 && (refs == nullptr || values == nullptr)) return fail(Status::error, std::string(call) + ": null array");
+  for (std::size_t i = 0; i < count; ++i) {
     if (refs[i] >= bindings_.size())
-      return fail(Status::error, "getReal: unknown value reference " + std::to_string(refs[i]));
-  const Status s = refreshOutputs();
+      return fail(Status::error, std::string(call) + ": unknown value reference " + std::to_string(refs[i]));
+    if (bindings_[refs[i]].storage.index() != storageIndex)
+      return fail(Status::error, std::string(call) + ": '" + info_.variables[refs[i]].name + "' is " +
+                                     toString(info_.variables[refs[i]].type));
+  }
+  return refreshOutputs();
+}
+
+template <class T, class Out, class Convert>
+Status ComponentBase::get(const char* call, const ValueRef* refs, std::size_t count, Out* values,
+                          Convert&& convert) noexcept {
+  constexpr std::size_t index = Storage(static_cast<T*>(nullptr)).index();
+  const Status s = admitGet(call, refs, count, values, index);
   if (!succeeded(s)) return s;
-  for (std::size_t i = 0; i < count; ++i) values[i] = *bindings_[refs[i]].storage;
+  for (std::size_t i = 0; i < count; ++i) values[i] = convert(*std::get<T*>(bindings_[refs[i]].storage));
   return s;
+}
+
+Status ComponentBase::getReal(const ValueRef* refs, std::size_t count, double* values) noexcept {
+  return get<double>("getReal", refs, count, values, [](double x) { return x; });
+}
+
+Status ComponentBase::getInt64(const ValueRef* refs, std::size_t count, std::int64_t* values) noexcept {
+  return get<std::int64_t>("getInt64", refs, count, values, [](std::int64_t n) { return n; });
+}
+
+Status ComponentBase::getBoolean(const ValueRef* refs, std::size_t count, bool* values) noexcept {
+  return get<bool>("getBoolean", refs, count, values, [](bool b) { return b; });
+}
+
+Status ComponentBase::getString(const ValueRef* refs, std::size_t count, const char** values) noexcept {
+  return get<std::string>("getString", refs, count, values, [](const std::string& text) { return text.c_str(); });
 }
 
 Status ComponentBase::enterInitialization(double tolerance, double startTime, double stopTime) noexcept {
@@ -215,10 +348,11 @@ Status ComponentBase::saveState(ComponentState& state) noexcept {
                                    phaseName(static_cast<int>(phase_)) + "'");
   return guarded("saveState", [&] {
     state.values.clear();
+    state.texts.clear();
     state.values.reserve(bindings_.size() + 3);
     state.values.push_back(time_);
     state.values.push_back(firstStepSize_);
-    for (const auto& b : bindings_) state.values.push_back(*b.storage);
+    for (const auto& b : bindings_) save(b.storage, state);
     for (double x : saveInternalState()) state.values.push_back(x);
   });
 }
@@ -227,14 +361,18 @@ Status ComponentBase::restoreState(const ComponentState& state) noexcept {
   if (phase_ != Phase::stepping)
     return fail(Status::error, std::string("restoreState called in phase '") +
                                    phaseName(static_cast<int>(phase_)) + "'");
-  const std::size_t head = 2 + bindings_.size();
-  if (state.values.size() < head) return fail(Status::error, "restoreState: state is too short");
+  std::size_t texts = 0;
+  for (const auto& b : bindings_) texts += std::holds_alternative<std::string*>(b.storage) ? 1 : 0;
+  const std::size_t head = 2 + bindings_.size() - texts;
+  if (state.values.size() < head || state.texts.size() != texts)
+    return fail(Status::error, "restoreState: the state is not one of this component");
   return guarded("restoreState", [&] {
     restoreInternalState(std::vector<double>(state.values.begin() + static_cast<std::ptrdiff_t>(head),
                                              state.values.end()));
     time_ = state.values[0];
     firstStepSize_ = state.values[1];
-    for (std::size_t i = 0; i < bindings_.size(); ++i) *bindings_[i].storage = state.values[2 + i];
+    std::size_t number = 2, text = 0;
+    for (auto& b : bindings_) restore(b.storage, state, number, text);
     outputsStale_ = true;
   });
 }

@@ -28,6 +28,7 @@ struct RecordedVariable {
   std::size_t instance;
   ValueRef ref;
   std::string label;  // CSV header: "comp.var [unit]"
+  const VariableInfo* variable;  // its type, and an Enumeration's items (owned by the component)
 };
 
 class Diagram {

@@ -27,6 +27,7 @@ struct ExchangeAction {
   std::size_t instance;
   std::vector<ValueRef> refs;     // getOutputs/setInputs: the variables
   std::vector<std::size_t> slots; // the value buffer entry of each ref
+  VariableType valueType = VariableType::float64;  // of every ref (one batch per instance and type)
 };
 
 struct ExchangePlan {

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "mechsim/variable.hpp"
+
 namespace mechsim::host {
 
 class ResultSink {
@@ -10,6 +12,9 @@ class ResultSink {
   virtual ~ResultSink() = default;
   // Called once before the first row; labels are "comp.var [unit]" (time excluded).
   virtual void begin(const std::vector<std::string>& labels) = 0;
+  // Called before begin with the variable of each column, for sinks that write an Enumeration's item
+  // names (a row holds its value as a number, as it does Int64 and Boolean values).
+  virtual void columns(const std::vector<const VariableInfo*>& /*variables*/) {}
   virtual void row(double time, const std::vector<double>& values) = 0;
 };
 

@@ -18,9 +18,11 @@ struct Experiment {
   std::string where;
 };
 
+// The value stays text until the diagram is built: only the variable's type (Float64, Int64,
+// Boolean, String, Enumeration) says how to read it.
 struct ParameterSpec {
   std::string name;          // variable name, `_deg` suffix removed
-  double value = 0.0;        // SI (converted to rad if fromDegrees)
+  std::string text;          // as written: SI (degrees if fromDegrees), or an item name, true/false, ...
   bool fromDegrees = false;  // the key was `name_deg`
   std::string where;
 };
@@ -32,7 +34,8 @@ struct ComponentSpec {
   std::string name;  // instance name: letters, digits, '_' (no '.', which separates it from variables)
   std::string kind;
   std::filesystem::path file;  // kind fmu: the FMU, relative to the scenario file's folder (as written)
-  std::optional<std::string> parameterSet;  // a named parameter set of the kind's plugin
+  // An item of the component's `parameter_set` Enumeration, set before `parameters`.
+  std::optional<std::string> parameterSet;
   std::string parameterSetWhere;
   std::vector<ParameterSpec> parameters;
   std::string where;
@@ -66,7 +69,8 @@ Scenario loadScenario(const std::filesystem::path& file);
 // `fileName` is only used in messages.
 Scenario parseScenario(const std::string& text, const std::string& fileName);
 
-// Applies `--set comp.param=value` (value in SI, or degrees for a `_deg` key). Throws HostError.
+// Applies `--set comp.param=value` (value as in the file: SI, degrees for a `_deg` key, an item name,
+// true/false). Throws HostError.
 void applyOverride(Scenario& scenario, const std::string& assignment);
 // Applies `--stop T`: ends the run at T s instead of experiment.stop (e.g. a quick look at a long
 // scenario). T must be after the start and a whole number of steps from it. Throws HostError.

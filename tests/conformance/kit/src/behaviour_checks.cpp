@@ -28,8 +28,9 @@ Finding checkStandardRun(const ComponentFactory& make) {
     return failed("the standard run with start values failed: " + e);
   if (auto e = firstNonFinite(c->info(), trace); !e.empty()) return failed("non-finite " + e);
   for (const auto& v : c->info().variables) {
-    double x = 0.0;
-    if (auto e = callError(*c, "getReal('" + v.name + "')", c->getReal(&v.valueRef, 1, &x)); !e.empty()) return failed(e);
+    std::vector<double> value;
+    if (auto e = readNumbers(*c, {v.valueRef}, value); !e.empty()) return failed(e);
+    const double x = value[0];
     if (!std::isfinite(x) && !(std::isnan(x) && warnedAbout(trace, trace.warnings.size() - 1, v.name)))
       return failed("'" + v.name + "' = " + str(x) + " after the standard run");
   }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "mechsim/conformance/isolation.hpp"
+#include "mechsim/value.hpp"
 
 namespace mechsim::conformance {
 
@@ -25,11 +26,35 @@ std::string nameOf(const ComponentInfo& info, ValueRef ref) {
 Stimulus startInputs(const ComponentInfo& info) {
   Stimulus s;
   for (const auto& v : info.variables)
-    if (v.causality == Causality::input) {
+    if (v.causality == Causality::input && v.type == VariableType::float64) {
       s.refs.push_back(v.valueRef);
-      s.values.push_back(v.start);
+      s.values.push_back(std::get<double>(v.start));
     }
   return s;
+}
+
+std::string readNumbers(Component& c, const std::vector<ValueRef>& refs, std::vector<double>& values) {
+  values.assign(refs.size(), 0.0);
+  std::vector<ValueRef> reals;
+  std::vector<std::size_t> at;
+  for (std::size_t k = 0; k < refs.size(); ++k) {
+    const VariableInfo* v = nullptr;
+    for (const auto& candidate : c.info().variables)
+      if (candidate.valueRef == refs[k]) v = &candidate;
+    if (v == nullptr || v->type == VariableType::float64) {  // an unknown reference: getReal refuses it
+      reals.push_back(refs[k]);
+      at.push_back(k);
+      continue;
+    }
+    Value value;
+    if (auto e = callError(c, "get('" + v->name + "')", getValue(c, *v, value)); !e.empty()) return e;
+    if (const std::int64_t* n = std::get_if<std::int64_t>(&value)) values[k] = static_cast<double>(*n);
+    if (const bool* b = std::get_if<bool>(&value)) values[k] = *b ? 1.0 : 0.0;
+  }
+  std::vector<double> row(reals.size());
+  if (auto e = callError(c, "getReal", c.getReal(reals.data(), reals.size(), row.data())); !e.empty()) return e;
+  for (std::size_t k = 0; k < reals.size(); ++k) values[at[k]] = row[k];
+  return {};
 }
 
 Stimulus perturbedInputs(const ComponentInfo& info) {
@@ -46,9 +71,8 @@ std::string callError(const Component& c, const std::string& call, Status s) {
 std::string record(Component& c, double t, Status status, Trace& trace) {
   const std::string warning = status == Status::warning ? c.lastMessage() : std::string();
   const auto outs = refsWith(c.info(), Causality::output);
-  std::vector<double> row(outs.size());
-  if (auto e = callError(c, "getReal(outputs)", c.getReal(outs.data(), outs.size(), row.data())); !e.empty())
-    return e;
+  std::vector<double> row;
+  if (auto e = readNumbers(c, outs, row); !e.empty()) return "reading the outputs: " + e;
   trace.times.push_back(t);
   trace.outputs.push_back(std::move(row));
   trace.warnings.push_back(warning);

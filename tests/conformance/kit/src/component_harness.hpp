@@ -17,13 +17,16 @@ std::vector<ValueRef> refsWith(const ComponentInfo& info, Causality causality);
 // The name of the variable with value reference `ref` ("#ref" if there is none).
 std::string nameOf(const ComponentInfo& info, ValueRef ref);
 
-// Values for the inputs, held over a run.
+// Values for the Float64 inputs, held over a run (inputs of the other types keep their start values).
 struct Stimulus {
   std::vector<ValueRef> refs;
   std::vector<double> values;
 };
-// Every input at its start value.
+// Every Float64 input at its start value.
 Stimulus startInputs(const ComponentInfo& info);
+// Reads `refs` into `values` through the get call of each one's type, as numbers: Int64 and
+// Enumeration values, Boolean 0/1, String 0 (the kit compares no text). "" or the call that failed.
+std::string readNumbers(Component& c, const std::vector<ValueRef>& refs, std::vector<double>& values);
 // Every input moved off its start value by 1e-3 · max(1, |start|), so two instances differ.
 Stimulus perturbedInputs(const ComponentInfo& info);
 

@@ -1,4 +1,7 @@
-// component.invalid_values: non-finite and absurd values are refused, never turned into garbage.
+// component.invalid_values: non-finite and absurd values are refused, never turned into garbage; so
+// are values of the wrong type and Enumeration values that are none of the items.
+#include <algorithm>
+#include <cstdint>
 #include <limits>
 
 #include "component_harness.hpp"
@@ -41,13 +44,33 @@ std::string absurdRun(const ComponentFactory& make, ValueRef ref, double value) 
   return {};
 }
 
+// A Float64 through setInt64, and for an Enumeration a value past its largest item.
+void expectTypeRefused(Component& c, const VariableInfo& v, std::vector<std::string>& problems) {
+  const double x = 0.0;
+  const Status asReal = v.type == VariableType::float64 ? Status::error : c.setReal(&v.valueRef, 1, &x);
+  if (succeeded(asReal)) problems.push_back("setReal of " + std::string(toString(v.type)) + " '" + v.name + "' was accepted");
+  if (v.type != VariableType::enumeration) return;
+  std::int64_t past = v.items.front().value;
+  for (const auto& item : v.items) past = std::max(past, item.value);
+  ++past;
+  const std::string call = "setInt64('" + v.name + "' = " + std::to_string(past) + ", no item)";
+  progress(call);
+  if (succeeded(c.setInt64(&v.valueRef, 1, &past))) problems.push_back(call + " was accepted");
+  else if (c.lastMessage().empty()) problems.push_back(call + " was refused without a message");
+}
+
 }  // namespace
 
 Finding checkInvalidValues(const ComponentFactory& make) {
   std::vector<std::string> problems;
   auto fresh = make();
   const ComponentInfo& info = fresh->info();
-  const auto parameters = refsWith(info, Causality::parameter);
+  std::vector<ValueRef> parameters;
+  for (const auto& v : info.variables) {
+    if (v.causality != Causality::parameter) continue;
+    if (v.type == VariableType::float64) parameters.push_back(v.valueRef);
+    else expectTypeRefused(*fresh, v, problems);
+  }
   for (ValueRef p : parameters)
     for (double x : kNonFinite) expectRefused(*fresh, p, x, "on a fresh instance", problems);
 
@@ -67,8 +90,9 @@ Finding checkInvalidValues(const ComponentFactory& make) {
       if (auto e = absurdRun(make, p, x); !e.empty()) problems.push_back(e);
 
   if (!problems.empty()) return failed(joinProblems(problems));
-  return passed("NaN/±Inf refused for " + std::to_string(parameters.size()) + " parameters and " +
-                std::to_string(inputs.refs.size()) + " inputs; 0 and ±1e30 parameters refused or harmless");
+  return passed("NaN/±Inf refused for " + std::to_string(parameters.size()) + " Float64 parameters and " +
+                std::to_string(inputs.refs.size()) + " inputs; 0 and ±1e30 parameters refused or harmless; "
+                "other-typed parameters refuse setReal, Enumerations a value that is no item");
 }
 
 }  // namespace mechsim::conformance

@@ -96,8 +96,9 @@ Finding checkLifecycle(const ComponentFactory& make) {
     x.refused("setReal(input) after terminate", [&] { return c->setReal(inputs.refs.data(), 1, inputs.values.data()); });
   x.refused("enterInitialization after terminate", [&] { return c->enterInitialization(kTolerance, kStartTime, kStopTime); });
   x.refused("terminate() twice", [&] { return c->terminate(); });
-  std::vector<double> values(outputs.size());
-  x.accepted("getReal(outputs) after terminate", [&] { return c->getReal(outputs.data(), outputs.size(), values.data()); });
+  std::vector<double> values;
+  const std::string read = readNumbers(*c, outputs, values);
+  if (!read.empty()) x.problems.push_back("reading the outputs after terminate: " + read);
 
   if (!x.problems.empty()) return failed(joinProblems(x.problems));
   return passed("out-of-order, malformed and post-terminate calls refused with messages");

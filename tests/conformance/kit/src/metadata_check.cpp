@@ -4,6 +4,7 @@
 #include <set>
 
 #include "mechsim/conformance/component_checks.hpp"
+#include "mechsim/value.hpp"
 #include "si_units.hpp"
 #include "text.hpp"
 
@@ -14,6 +15,26 @@ namespace {
 // FMI 3.0 (§2.4.7.4) allows parameter × {fixed, tunable}, input × {continuous}, output ×
 // {continuous}, local × any; a parameter's start is exact, an input needs its start (exact), and a
 // fixed or tunable local is computed from parameters (calculated).
+// The start value is of the variable's type (and finite, or an item of an Enumeration); only Float64
+// variables have a unit; an Enumeration has items with distinct names and values.
+std::string typeProblem(const VariableInfo& v) {
+  if (v.start.index() != valueIndex(v.type))
+    return std::string("its start value is not of its type ") + toString(v.type);
+  if (const double* x = std::get_if<double>(&v.start); x != nullptr && !std::isfinite(*x))
+    return "non-finite start value " + str(*x);
+  if (v.type != VariableType::float64 && !v.unit.empty())
+    return std::string("a ") + toString(v.type) + " variable has no unit in FMI, but declares '" + v.unit + "'";
+  if (v.type != VariableType::enumeration) return v.items.empty() ? "" : "only an Enumeration has items";
+  if (v.items.empty()) return "an Enumeration without items";
+  for (std::size_t i = 0; i < v.items.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (v.items[i].name == v.items[j].name || v.items[i].value == v.items[j].value)
+        return "Enumeration items '" + v.items[j].name + "' and '" + v.items[i].name + "' share a name or a value";
+  if (findItem(v, std::get<std::int64_t>(v.start)) == nullptr)
+    return "start value " + std::to_string(std::get<std::int64_t>(v.start)) + " is none of its items";
+  return {};
+}
+
 std::string combinationProblem(const VariableInfo& v) {
   const std::string what = "'" + v.name + "' (" + toString(v.causality) + ", " + toString(v.variability) +
                            ", initial " + toString(v.initial) + ")";
@@ -64,8 +85,9 @@ Finding checkMetadata(const ComponentFactory& make) {
     else if (!names.insert(v.name).second)
       problems.push_back("the name '" + v.name + "' is used twice");
     if (auto p = combinationProblem(v); !p.empty()) problems.push_back(p);
-    if (std::string why; !isSiUnit(v.unit, why)) problems.push_back("'" + v.name + "': " + why);
-    if (!std::isfinite(v.start)) problems.push_back("'" + v.name + "' has a non-finite start value " + str(v.start));
+    if (std::string why; v.type == VariableType::float64 && !isSiUnit(v.unit, why))
+      problems.push_back("'" + v.name + "': " + why);
+    if (auto p = typeProblem(v); !p.empty()) problems.push_back("'" + v.name + "': " + p);
     if (!v.dependsOn.empty() && v.causality != Causality::output)
       problems.push_back("'" + v.name + "' is a " + toString(v.causality) + " but declares dependsOn (outputs only)");
   }

@@ -16,6 +16,6 @@ std::string instantiationToken(int fmiVersion, const ComponentInfo& info, const 
                                const std::string& pluginVersion, const std::vector<ParameterValue>& parameters);
 
 // The start value modelDescription.xml gives variable `v`: the export-time value if there is one.
-double startValue(const VariableInfo& v, const std::vector<ParameterValue>& parameters);
+Value startValue(const VariableInfo& v, const std::vector<ParameterValue>& parameters);
 
 }  // namespace mechsim::fmi

@@ -4,7 +4,10 @@
 //   kind rus6.plant
 //   library libsundials_ida.so.6      (bundled dependencies, in load order: dependencies first)
 //   plugin libmechsim_rus6.so
-//   parameter 12 0x1.8p+0             (export-time parameter values, value reference and hex float)
+//   parameter 12 f 0x1.8p+0           (export-time parameter values: value reference, then f and a hex
+//   parameter 40 i 1                   float (Float64), i and a whole number (Int64, Enumeration),
+//   parameter 41 b true                b and true/false (Boolean) or s and the text to the end of the
+//   parameter 42 s some text           line (String; no line breaks))
 // File names are relative to resources/mechsim/.
 #include <string>
 #include <utility>
@@ -19,7 +22,7 @@ inline constexpr const char* kManifestFile = "fmu.txt";
 
 struct ParameterValue {
   ValueRef valueRef = 0;
-  double value = 0.0;
+  Value value = 0.0;
 };
 
 struct FmuManifest {

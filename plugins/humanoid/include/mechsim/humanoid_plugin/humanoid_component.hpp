@@ -3,6 +3,7 @@
 // set plus the scalar keys of humanoid.md §6.6 as Float64 parameters) and the variable groups of a moving
 // frame (pose, twist, acceleration), so that gait, IK, inverse dynamics and plant name them alike.
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,10 +24,10 @@ struct FrameVariables {
 };
 
 // The balance monitors of the inverse dynamics and the plant: the ZMP (world) and the weld flags
-// (1 = holds, 0 = would not hold in reality).
+// (true = holds, false = would not hold in reality).
 struct ContactMonitors {
   std::array<double, 3> zmp{};
-  double normalPositive = 1, copInsideSole = 1, withinFriction = 1, holds = 1;
+  bool normalPositive = true, copInsideSole = true, withinFriction = true, holds = true;
   // The ZMP and the three flags; holds = all three.
   void set(const Eigen::Vector3d& zmpPoint, bool normal, bool inside, bool friction);
 };
@@ -40,7 +41,7 @@ class HumanoidComponent : public sdk::ComponentBase {
  protected:
   using ComponentBase::ComponentBase;
 
-  // Declares `parameter_set` (index into parameterSetNames()) and the model keys; call it first.
+  // Declares `parameter_set` (an Enumeration of parameterSetNames()) and the model keys; call it first.
   void declareModelParameters();
   // The selected set with every key applied whose value differs from the set's own value. Throws
   // InvalidInputError naming the key.
@@ -63,7 +64,7 @@ class HumanoidComponent : public sdk::ComponentBase {
     std::string name;
     double value;
   };
-  double parameterSet_ = 0.0;
+  std::int64_t parameterSet_ = 0;
   std::vector<ModelKey> keys_;  // sized once in declareModelParameters: variables bind to its elements
 };
 

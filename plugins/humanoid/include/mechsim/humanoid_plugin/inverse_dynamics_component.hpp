@@ -34,7 +34,7 @@ class InverseDynamicsComponent final : public HumanoidComponent {
   std::array<double, 6> baseResidual_{};
   std::array<double, 12> wrench_{};  // per foot: n_S (3), f (3)
   ContactMonitors monitors_;
-  double zmpDefined_ = 1;
+  bool zmpDefined_ = true;
 
   std::unique_ptr<humanoid::HumanoidModel> model_, physicalModel_;
   std::unique_ptr<humanoid::HumanoidInverseDynamics> id_, physicalId_;  // physicalId_: thesis mode only

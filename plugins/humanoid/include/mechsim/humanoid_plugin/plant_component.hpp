@@ -54,7 +54,8 @@ class PlantComponent final : public HumanoidComponent {
   std::array<double, 6> wrench_{};
   ContactMonitors monitors_;
   double stance_[2] = {0, 0};
-  double residual_ = 0, normError_ = 0, energy_ = 0, impact_ = 0, zmpDefined_ = 1;
+  double residual_ = 0, normError_ = 0, energy_ = 0, impact_ = 0;
+  bool zmpDefined_ = true;
   double initVelocityProjection_ = 0, initPositionProjection_ = 0;
 
   std::unique_ptr<humanoid::HumanoidModel> model_;

@@ -33,7 +33,8 @@ class PlantComponent final : public Rrrur3Component {
   std::array<double, 36> joints_{};
   double residual_ = 0.0, energy_ = 0.0;
   double tolerance_ = 0.0;
-  double restartOnInputChange_ = 0.0, jacobianReuse_ = sdk::kPlantJacobianReuse;
+  bool restartOnInputChange_ = false;
+  double jacobianReuse_ = sdk::kPlantJacobianReuse;
   sdk::SolverStatistics solver_;
   std::unique_ptr<rrrur3::Plant> plant_;
 };

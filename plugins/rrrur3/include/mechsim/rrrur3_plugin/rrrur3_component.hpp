@@ -7,6 +7,7 @@
 //
 // A parameter left equal to its value in the `default` set takes the selected set's value.
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,10 +45,10 @@ class Rrrur3Component : public sdk::ComponentBase {
   std::vector<ValueRef> taskInputRefs_;
 
  private:
-  double parameterSet_ = 0.0;
+  std::int64_t parameterSet_ = 0;
   std::vector<std::string> parameterNames_;
   std::vector<double> parameterValues_, defaultValues_;
-  std::array<double, rrrur3::kChains> codes_{};
+  std::array<std::int64_t, rrrur3::kChains> codes_{};
   std::array<double, 18> task_{};  // pose, velocity, acceleration
   std::array<double, 6> fe_{};
   std::unique_ptr<rrrur3::Model> model_;

@@ -2,11 +2,16 @@
 // ComponentBase: the lifecycle state machine, variable table and exception firewall every
 // component needs, so a plugin only declares its variables and writes its equations.
 //
-// A derived class binds each variable to a double member (addParameter/addInput/addOutput/addLocal),
-// groups them into ports, and overrides the hooks below. Hooks may throw std::exception: the base
+// A derived class binds each variable to a member (addParameter/addInput/addOutput/addLocal): a double
+// is a Float64 (with a unit), a std::int64_t an Int64, a bool a Boolean, a std::string a String, and
+// asEnumeration() turns an Int64 into an Enumeration with named items. It groups variables into ports
+// and overrides the hooks below. Hooks may throw std::exception: the base
 // turns it into Status::error with the message, so nothing escapes across the plugin boundary.
+#include <cstdint>
 #include <initializer_list>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "mechsim/component.hpp"
@@ -22,6 +27,12 @@ class ComponentBase : public Component {
   const ComponentInfo& info() const noexcept final { return info_; }
   Status setReal(const ValueRef* refs, std::size_t count, const double* values) noexcept final;
   Status getReal(const ValueRef* refs, std::size_t count, double* values) noexcept final;
+  Status setInt64(const ValueRef* refs, std::size_t count, const std::int64_t* values) noexcept final;
+  Status getInt64(const ValueRef* refs, std::size_t count, std::int64_t* values) noexcept final;
+  Status setBoolean(const ValueRef* refs, std::size_t count, const bool* values) noexcept final;
+  Status getBoolean(const ValueRef* refs, std::size_t count, bool* values) noexcept final;
+  Status setString(const ValueRef* refs, std::size_t count, const char* const* values) noexcept final;
+  Status getString(const ValueRef* refs, std::size_t count, const char** values) noexcept final;
   Status enterInitialization(double tolerance, double startTime, double stopTime) noexcept final;
   Status exitInitialization() noexcept final;
   Status doStep(double currentTime, double stepSize) noexcept final;
@@ -42,6 +53,32 @@ class ComponentBase : public Component {
                      const std::string& description, std::vector<ValueRef> dependsOn = {});
   ValueRef addLocal(const std::string& name, double* storage, const std::string& unit,
                     const std::string& description);
+  // The same for Int64 (std::int64_t), Boolean (bool) and String (std::string) members, which FMI
+  // gives no unit.
+  template <class T>
+  ValueRef addParameter(const std::string& name, T* storage, const std::string& description,
+                        Variability variability = Variability::fixed) {
+    return add(variable(name, Causality::parameter, variability, "", description, typeOf<T>()), storage);
+  }
+  template <class T>
+  ValueRef addInput(const std::string& name, T* storage, const std::string& description) {
+    return add(variable(name, Causality::input, Variability::continuous, "", description, typeOf<T>()), storage);
+  }
+  template <class T>
+  ValueRef addOutput(const std::string& name, T* storage, const std::string& description,
+                     std::vector<ValueRef> dependsOn = {}) {
+    VariableInfo v = variable(name, Causality::output, Variability::continuous, "", description, typeOf<T>());
+    v.dependsOn = std::move(dependsOn);
+    return add(std::move(v), storage);
+  }
+  template <class T>
+  ValueRef addLocal(const std::string& name, T* storage, const std::string& description) {
+    return add(variable(name, Causality::local, Variability::continuous, "", description, typeOf<T>()), storage);
+  }
+  // Makes the Int64 variable `ref` an Enumeration of `items`; its current value must be one of them.
+  ValueRef asEnumeration(ValueRef ref, std::vector<EnumerationItem> items);
+  // Items named `names` with the values 0, 1, ... (e.g. a mechanism's parameter sets).
+  static std::vector<EnumerationItem> itemsNamed(const std::vector<std::string>& names);
   void addPort(const std::string& name, Causality causality, std::vector<ValueRef> elements);
   // Declares IDA's counters as the locals solver.steps, solver.jacobian_evaluations, ...
   void declareSolverStatistics(SolverStatistics& statistics);
@@ -74,11 +111,31 @@ class ComponentBase : public Component {
   const std::string& kind() const noexcept { return info_.kind; }
 
  private:
+  using Storage = std::variant<double*, std::int64_t*, bool*, std::string*>;
   struct Binding {
-    double* storage;
+    Storage storage;
     bool set = false;
   };
-  ValueRef add(VariableInfo variable, double* storage);
+  template <class T>
+  static constexpr VariableType typeOf() {
+    static_assert(std::is_same_v<T, std::int64_t> || std::is_same_v<T, bool> || std::is_same_v<T, std::string>,
+                  "a double member is a Float64 and needs a unit (use the overload with one)");
+    if constexpr (std::is_same_v<T, std::int64_t>) return VariableType::int64;
+    else if constexpr (std::is_same_v<T, bool>) return VariableType::boolean;
+    else return VariableType::string;
+  }
+  static VariableInfo variable(const std::string& name, Causality causality, Variability variability,
+                               const std::string& unit, const std::string& description, VariableType type);
+  ValueRef add(VariableInfo variable, Storage storage);
+  // The checks every set call makes before writing anything (phase, reference, causality, type).
+  Status admitSet(const char* call, const ValueRef* refs, std::size_t count, const void* values,
+                  std::size_t storageIndex) noexcept;
+  Status admitGet(const char* call, const ValueRef* refs, std::size_t count, const void* values,
+                  std::size_t storageIndex) noexcept;
+  template <class T, class In, class Check>
+  Status set(const char* call, const ValueRef* refs, std::size_t count, const In* values, Check&& check) noexcept;
+  template <class T, class Out, class Convert>
+  Status get(const char* call, const ValueRef* refs, std::size_t count, Out* values, Convert&& convert) noexcept;
   Status fail(Status status, std::string message) noexcept;
   template <class Body>
   Status guarded(const char* call, Body&& body) noexcept;
