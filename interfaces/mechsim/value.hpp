@@ -161,4 +161,25 @@ inline Status getValue(Component& c, const VariableInfo& v, Value& value) noexce
   return s;
 }
 
+// A number as a Value of v's type (Int64 and Enumeration: truncated to a whole number, Boolean: x != 0;
+// String: its decimal text), and a Value as a number (String: NaN), for code that drives components
+// by numbers, such as tests.
+inline Value fromNumber(const VariableInfo& v, double x) {
+  switch (v.type) {
+    case VariableType::float64: return x;
+    case VariableType::int64:
+    case VariableType::enumeration: return static_cast<std::int64_t>(x);
+    case VariableType::boolean: return x != 0.0;
+    case VariableType::string: return std::to_string(x);
+  }
+  return x;
+}
+
+inline double toNumber(const Value& value) noexcept {
+  if (const double* x = std::get_if<double>(&value)) return *x;
+  if (const std::int64_t* n = std::get_if<std::int64_t>(&value)) return static_cast<double>(*n);
+  if (const bool* b = std::get_if<bool>(&value)) return *b ? 1.0 : 0.0;
+  return std::nan("");
+}
+
 }  // namespace mechsim

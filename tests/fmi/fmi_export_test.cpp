@@ -247,11 +247,11 @@ TEST(FmiExport, ErrorsNameWhatIsWrong) {
   const std::vector<ErrorCase> cases = {
       {"no.such.kind" + out, 1, "unknown component kind 'no.such.kind'"},
       {"controller.pd2" + out + " --set nope=1", 1, "--set nope=1: kind 'controller.pd2' has no variable 'nope'"},
-      {"controller.pd2" + out + " --set kp=abc", 1, "--set kp=abc: 'abc' is not a finite number"},
+      {"controller.pd2" + out + " --set kp=abc", 1, "--set kp=abc: 'kp' is Float64, but 'abc' is not a finite number"},
       {"controller.pd2" + out + " --set a_cmd[1]=1", 1, "'a_cmd[1]' is an output"},
       {"trajectory.quintic" + out + " --set duration=-1", 1, "parameter 'duration' must be > 0 s, got -1"},
       {"controller.pd2" + out + " --parameter-set thesis", 1, "has no 'parameter_set' parameter"},
-      {"rus6.plant" + out + " --parameter-set nope", 1, "unknown parameter set (sets of plugin 'rus6': default, thesis)"},
+      {"rus6.plant" + out + " --parameter-set nope", 1, "unknown parameter set (sets: default, thesis)"},
       {"controller.pd2 -o /nonexistent-folder/x.fmu", 1, "cannot write FMU '/nonexistent-folder/x.fmu'"},
       {"controller.pd2" + out + " --fmi-version 4", 2, "--fmi-version 4: must be 3 or 2"},
       {"controller.pd2", 2, "missing -o FILE.fmu"},

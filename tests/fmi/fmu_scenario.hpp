@@ -1,10 +1,8 @@
 #pragma once
 // A scenario rewritten with some components replaced by FMUs of their kinds (round-trip test and
 // fmi_import_bench). FMUs have no ports, so connections and records are written as the scalar
-// variables the native diagram resolved them to, in the same order (hence the same exchange plan);
-// a named parameter set of a replaced component becomes the `parameter_set` index the native host
-// sets, first, as it does.
-#include <algorithm>
+// variables the native diagram resolved them to, in the same order (hence the same exchange plan).
+// A named parameter set stays one: the FMU's `parameter_set` is an Enumeration of the set names.
 #include <cstdio>
 #include <functional>
 #include <sstream>
@@ -39,19 +37,13 @@ inline std::string withFmus(const host::Scenario& s, const host::PluginRegistry&
   for (const auto& c : s.components) {
     const std::string file = fmuFile(c);
     y << "  - name: " << c.name << "\n";
-    if (file.empty()) {
-      y << "    kind: " << c.kind << "\n";
-      if (c.parameterSet) y << "    parameter_set: " << *c.parameterSet << "\n";
-    } else {
-      y << "    kind: fmu\n    file: " << file << "\n";
-    }
+    if (file.empty()) y << "    kind: " << c.kind << "\n";
+    else y << "    kind: fmu\n    file: " << file << "\n";
+    if (c.parameterSet) y << "    parameter_set: " << *c.parameterSet << "\n";
     y << "    parameters:\n";
-    if (c.parameterSet && !file.empty()) {
-      const auto sets = plugins.pluginForKind(c.kind)->createMechanism()->description().parameterSets;
-      y << "      parameter_set: " << (std::find(sets.begin(), sets.end(), *c.parameterSet) - sets.begin()) << "\n";
-    }
-    for (const auto& p : c.parameters) y << "      \"" << p.name << "\": " << exactNumber(p.value) << "\n";
-    if ((!c.parameterSet || file.empty()) && c.parameters.empty()) y << "      {}\n";
+    for (const auto& p : c.parameters)
+      y << "      \"" << p.name << (p.fromDegrees ? "_deg" : "") << "\": \"" << p.text << "\"\n";
+    if (c.parameters.empty()) y << "      {}\n";
   }
   y << "connections:\n";
   for (const auto& l : native.links())

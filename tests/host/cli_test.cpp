@@ -128,8 +128,16 @@ TEST(Cli, DescribeShowsVariablesAndPorts) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("fixture.gain: out = k * in, direct feedthrough"));
   EXPECT_THAT(r.output, HasSubstr("causality"));
-  EXPECT_THAT(r.output, HasSubstr("y1    output     continuous   m     0      k * u1       u1\n"));
+  EXPECT_THAT(r.output, HasSubstr("y1    Float64  output     continuous   m     0      k * u1       u1\n"));
   EXPECT_THAT(r.output, HasSubstr("in    input      2      u0, u1"));
+  // Every type, an Enumeration with its items and its start as an item name.
+  const CommandResult typed = runMechsim("describe fixture.typed" + kPlugins);
+  ASSERT_EQ(typed.exitCode, 0) << typed.output;
+  EXPECT_THAT(typed.output, HasSubstr("mode       Enumeration (slow, fast)  parameter  fixed"));
+  EXPECT_THAT(typed.output, HasSubstr("slow   mode_out unless mode_in is connected"));
+  EXPECT_THAT(typed.output, HasSubstr("enabled    Boolean "));
+  EXPECT_THAT(typed.output, HasSubstr("label      String "));
+  EXPECT_THAT(typed.output, HasSubstr("count      Int64 "));
   const CommandResult unknown = runMechsim("describe fixture.nope" + kPlugins);
   EXPECT_EQ(unknown.exitCode, 1);
   EXPECT_THAT(unknown.output, HasSubstr("unknown component kind 'fixture.nope'"));

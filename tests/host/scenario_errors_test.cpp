@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <utility>
+#include <vector>
+
 #include "host_test_support.hpp"
 #include "mechsim/host/diagram.hpp"
 #include "mechsim/host/error.hpp"
@@ -252,8 +255,8 @@ TEST(ScenarioErrors, UnknownParameterSet) {
                                     "    kind: fixture.sets\n"
                                     "    parameter_set: thesys\n",
                                 file);
-  EXPECT_THAT(e, HasSubstr(file + ":5: component 's' (kind fixture.sets): unknown parameter set 'thesys' (sets of "
-                                  "plugin 'host_fixture': default, thesis)"));
+  EXPECT_THAT(e, HasSubstr(file + ":5: component 's' (kind fixture.sets): unknown parameter set 'thesys' (sets: "
+                                  "default, thesis)"));
 }
 
 TEST(ScenarioErrors, ParameterSetForKindWithoutOne) {
@@ -273,8 +276,56 @@ TEST(ScenarioErrors, OverrideOfUnknownComponent) {
   } catch (const HostError& e) {
     EXPECT_THAT(e.what(), HasSubstr("--set b.slope=2: no component 'b' in x.yaml"));
   }
-  EXPECT_THROW(applyOverride(s, "a.slope=two"), HostError);
   EXPECT_THROW(applyOverride(s, "aslope=2"), HostError);
+}
+
+// A value of the wrong type names the variable, its type and the value given; so does a connection
+// or record the host cannot make of a typed variable. Each row: the components and connections
+// (after the experiment), and the message expected.
+TEST(ScenarioErrors, ValueOfTheWrongType) {
+  const std::string t = "  - {name: t, kind: fixture.typed, ";
+  const std::string two = "  - {name: a, kind: fixture.typed}\n  - {name: b, kind: fixture.typed}\n";
+  const struct {
+    std::string yaml, message;
+  } cases[] = {
+      {"  - {name: g, kind: fixture.gain, parameters: {k: abc}}\n",
+       ":3: component 'g' (kind fixture.gain): 'k' is Float64, but 'abc' is not a finite number"},
+      {t + "parameters: {count: 2.5}}\n", ":3: component 't' (kind fixture.typed): 'count' is Int64, but '2.5' is not a whole number"},
+      {t + "parameters: {count: 9223372036854775808}}\n", "'count' is Int64, but '9223372036854775808' is not a whole number"},
+      {t + "parameters: {enabled: yes}}\n", "'enabled' is Boolean, but 'yes' is neither true nor false"},
+      {t + "parameters: {mode: medium}}\n", "'mode' is Enumeration, but 'medium' is none of its items (slow, fast)"},
+      {t + "parameters: {mode: 1}}\n", "'mode' is Enumeration, but '1' is none of its items (slow, fast)"},
+      {t + "parameters: {count_deg: 3}}\n", "'count_deg' converts degrees to radians, but 'count' has type Int64"},
+      {t + "parameters: {count: [1, 2]}}\n", ":3: component 't': parameter 'count' must be a single value, not a collection"},
+      {two + "connections: [a.total -> b.flag]\n",
+       ":5: connection 'a.total -> b.flag': type mismatch: output 'a.total' is Int64, input 'b.flag' is Boolean"},
+      {two + "connections: [a.mode_out -> b.n]\n",
+       "type mismatch: output 'a.mode_out' is Enumeration (slow, fast), input 'b.n' is Int64"},
+      {two + "connections: [a.label_out -> b.n]\n",
+       "'a.label_out' is String; the host records and exchanges numbers and Enumerations only"},
+      {"  - {name: a, kind: fixture.typed}\nrecord: [a.label_out]\n",
+       ":4: record 'a.label_out': 'a.label_out' is String; the host records and exchanges numbers and Enumerations only"},
+  };
+  for (const auto& c : cases) {
+    std::string file;
+    EXPECT_THAT(errorOf(kExperiment + "components:\n" + c.yaml, file), HasSubstr(c.message)) << c.yaml;
+  }
+}
+
+TEST(ScenarioErrors, OverrideOfTheWrongType) {
+  for (const auto& [assignment, message] : std::vector<std::pair<std::string, std::string>>{
+           {"t.count=1.5", "'count' is Int64, but '1.5' is not a whole number"},
+           {"t.enabled=1", "'enabled' is Boolean, but '1' is neither true nor false"},
+           {"t.mode=Fast", "'mode' is Enumeration, but 'Fast' is none of its items (slow, fast)"}}) {
+    Scenario s = parseScenario(kExperiment + "components:\n  - {name: t, kind: fixture.typed}\n", "x.yaml");
+    applyOverride(s, assignment);
+    try {
+      Diagram::build(s, fixturePlugins());
+      ADD_FAILURE() << assignment << " accepted";
+    } catch (const HostError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("--set " + assignment + ": component 't' (kind fixture.typed): " + message));
+    }
+  }
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "host_test_support.hpp"
+#include "mechsim/host/csv_writer.hpp"
 #include "mechsim/host/diagram.hpp"
 #include "mechsim/host/error.hpp"
 #include "mechsim/host/master.hpp"
@@ -37,15 +38,41 @@ TEST(ScenarioParameters, DegreesAreConvertedToRadians) {
   for (std::size_t k = 0; k < sink.rows.size(); ++k) EXPECT_NEAR(sink.rows[k][y1], std::cos(sink.times[k]), 1e-15);
 }
 
-TEST(ScenarioParameters, NamedParameterSetIsSelectedByIndex) {
+TEST(ScenarioParameters, NamedParameterSetIsAnEnumerationItem) {
   const std::string yaml = kExperiment +
                            "components:\n"
                            "  - {name: s, kind: fixture.sets, parameter_set: thesis}\n";
-  // fixture.sets: gain = 1 for "default" (index 0), 2 for "thesis" (index 1); exact integers.
+  // fixture.sets: gain = 1 for "default" (item 0), 2 for "thesis" (item 1); exact integers.
   EXPECT_EQ(run(parseScenario(yaml, "sets.yaml")).rows[0][0], 2.0);
   Scenario s = parseScenario(yaml, "sets.yaml");
   applyOverride(s, "s.parameter_set=default");
   EXPECT_EQ(run(s).rows[0][0], 1.0);
+}
+
+// Int64, Boolean, Enumeration and String parameters set from the file and --set; typed outputs connected
+// to typed inputs; the CSV has Int64 and Boolean values as numbers and an Enumeration as its item name.
+TEST(ScenarioParameters, TypedVariablesAreSetConnectedAndRecorded) {
+  Scenario s = parseScenario(kExperiment +
+                                 "components:\n"
+                                 "  - {name: a, kind: fixture.typed, parameters: {count: -7, enabled: false, mode: fast, "
+                                 "label: hello}}\n"
+                                 "  - {name: b, kind: fixture.typed, parameters: {count: 9007199254740000}}\n"
+                                 "connections: [a.total -> b.n, a.differs -> b.flag, a.mode_out -> b.mode_in]\n"
+                                 "record: [a.total, a.differs, b.total, b.differs, b.mode_out, b.steps]\n",
+                             "typed.yaml");
+  applyOverride(s, "a.enabled=true");
+  const fs::path csv = scratchDir() / "typed.csv";
+  {
+    Diagram d = Diagram::build(s, fixturePlugins());
+    CsvWriter writer(csv);
+    runDiagram(d, writer, onThreads(1));
+  }
+  // a: total = -7 + 0, differs = (true != false); b: total = 9007199254740000 - 7 (exact below 2^53),
+  // differs = (true != true), mode_out = a's fast; steps counts b's steps.
+  const std::string text = readFile(csv);
+  EXPECT_THAT(text, HasSubstr("time [s],a.total [1],a.differs [1],b.total [1],b.differs [1],b.mode_out [1],b.steps [1]\n"
+                              "0,-7,1,9007199254739993,0,fast,0\n"));
+  EXPECT_THAT(text, HasSubstr("\n1,-7,1,9007199254739993,0,fast,4\n"));
 }
 
 TEST(ScenarioParameters, OverrideReplacesTheFileValue) {

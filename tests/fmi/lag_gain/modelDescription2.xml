@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The hand-written test FMU, FMI 2.0 (lag_gain_model.h). g has no `dependencies`: by the standard's
-     default it depends on every input. steps is an Integer, which the host ignores. -->
+     default it depends on every input. steps is an Integer, which the host imports as an Int64. -->
 <fmiModelDescription fmiVersion="2.0" modelName="lag_gain" guid="{a5e0c1d2-lag-gain-fmi2}"
     description="first-order lag y' = (u - y)/T and feedthrough gain g = k v" generationTool="written by hand"
     variableNamingConvention="flat">

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mechsim/component.hpp"
+#include "mechsim/value.hpp"
 
 namespace mechsim::test {
 
@@ -15,16 +16,17 @@ inline ValueRef ref(const Component& c, const std::string& name) {
   return 0;
 }
 
+// By number, whatever the variable's type (value.hpp fromNumber/toNumber).
 inline Status set(Component& c, const std::string& name, double value) {
-  const ValueRef r = ref(c, name);
-  return c.setReal(&r, 1, &value);
+  const VariableInfo& v = c.info().variables.at(ref(c, name));
+  return setValue(c, v, fromNumber(v, value));
 }
 
 inline double get(Component& c, const std::string& name) {
-  const ValueRef r = ref(c, name);
-  double value = 0.0;
-  EXPECT_EQ(c.getReal(&r, 1, &value), Status::ok) << c.lastMessage();
-  return value;
+  const VariableInfo& v = c.info().variables.at(ref(c, name));
+  Value value;
+  EXPECT_EQ(getValue(c, v, value), Status::ok) << c.lastMessage();
+  return toNumber(value);
 }
 
 inline void start(Component& c, double t0 = 0.0, double tStop = 1.0) {

@@ -108,9 +108,10 @@ TEST(HumanoidComponents, ParameterSetAndOverrides) {
   ASSERT_EQ(set(thesis, "parameter_set", 1), Status::ok);
   ASSERT_EQ(set(overridden, "parameter_set", 1), Status::ok);
   ASSERT_EQ(set(overridden, "id.mode", 0), Status::ok);
-  ASSERT_EQ(set(bad, "parameter_set", 2), Status::ok);
-  EXPECT_NE(bad.enterInitialization(1e-8, 0, 1), Status::ok);
-  EXPECT_NE(bad.lastMessage().find("parameter_set"), std::string::npos) << bad.lastMessage();
+  // parameter_set is an Enumeration of default (0) and thesis (1): 2 is refused when it is set.
+  EXPECT_EQ(set(bad, "parameter_set", 2), Status::error);
+  EXPECT_NE(bad.lastMessage().find("2 is no item of Enumeration 'parameter_set' (default, thesis)"), std::string::npos)
+      << bad.lastMessage();
   // Physical mode balances the base rows; thesis mode leaves them (the weight is not carried).
   Chain a, b;
   ASSERT_EQ(set(a.id, "parameter_set", 1), Status::ok);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mechsim/rus6/parameters.hpp"
+#include "mechsim/value.hpp"
 #include "mechsim/rus6_plugin/components.hpp"
 #include "rus6_test_helpers.hpp"
 
@@ -30,9 +31,10 @@ const Port& port(const Component& c, const std::string& name) {
   static Port none;
   return none;
 }
+// By number, whatever the variable's type (parameter_set and assembly_mode are Enumerations).
 void set(Component& c, const std::string& name, double value) {
-  const ValueRef r = ref(c, name);
-  ASSERT_EQ(c.setReal(&r, 1, &value), Status::ok) << c.lastMessage();
+  const VariableInfo& v = c.info().variables.at(ref(c, name));
+  ASSERT_EQ(setValue(c, v, fromNumber(v, value)), Status::ok) << c.lastMessage();
 }
 void setPort(Component& c, const std::string& name, const Eigen::VectorXd& values) {
   const Port& p = port(c, name);
@@ -40,10 +42,10 @@ void setPort(Component& c, const std::string& name, const Eigen::VectorXd& value
   ASSERT_EQ(c.setReal(p.elements.data(), p.elements.size(), values.data()), Status::ok) << c.lastMessage();
 }
 double get(Component& c, const std::string& name) {
-  const ValueRef r = ref(c, name);
-  double x = 0;
-  EXPECT_EQ(c.getReal(&r, 1, &x), Status::ok) << c.lastMessage();
-  return x;
+  const VariableInfo& v = c.info().variables.at(ref(c, name));
+  Value x;
+  EXPECT_EQ(getValue(c, v, x), Status::ok) << c.lastMessage();
+  return toNumber(x);
 }
 bool hasVariable(const Component& c, const std::string& name) {
   for (const VariableInfo& v : c.info().variables)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mechsim/component.hpp"
+#include "mechsim/value.hpp"
 
 namespace mechsim::test {
 
@@ -23,16 +24,17 @@ inline const Port& port(const Component& c, const std::string& name) {
   throw std::invalid_argument(c.info().kind + " has no port '" + name + "'");
 }
 
+// By number, whatever the variable's type (value.hpp fromNumber/toNumber).
 inline void set(Component& c, const std::string& name, double value) {
-  const ValueRef ref = valueRef(c, name);
-  ASSERT_EQ(c.setReal(&ref, 1, &value), Status::ok) << c.lastMessage();
+  const VariableInfo& v = c.info().variables.at(valueRef(c, name));
+  ASSERT_EQ(setValue(c, v, fromNumber(v, value)), Status::ok) << c.lastMessage();
 }
 
 inline double get(Component& c, const std::string& name) {
-  const ValueRef ref = valueRef(c, name);
-  double value = 0.0;
-  EXPECT_EQ(c.getReal(&ref, 1, &value), Status::ok) << c.lastMessage();
-  return value;
+  const VariableInfo& v = c.info().variables.at(valueRef(c, name));
+  Value value;
+  EXPECT_EQ(getValue(c, v, value), Status::ok) << c.lastMessage();
+  return toNumber(value);
 }
 
 inline std::vector<double> getPort(Component& c, const std::string& name) {
