@@ -34,6 +34,32 @@ std::vector<std::string> words(const char* text) {
   return list;
 }
 
+// An Enumeration's declaredType is an enumeration type of TypeDefinitions (3.0 <EnumerationType>, 2.0
+// <SimpleType><Enumeration>) with items, and its start (if any) is the value of one of them.
+void checkEnumeration(XMLElement* root, XMLElement* typed, bool fmi3, const std::string& name) {
+  const char* declared = typed->Attribute("declaredType");
+  ASSERT_NE(declared, nullptr) << name;
+  XMLElement* types = root->FirstChildElement("TypeDefinitions");
+  ASSERT_NE(types, nullptr) << name;
+  for (XMLElement* t = types->FirstChildElement(fmi3 ? "EnumerationType" : "SimpleType"); t;
+       t = t->NextSiblingElement(fmi3 ? "EnumerationType" : "SimpleType")) {
+    if (std::string(t->Attribute("name")) != declared) continue;
+    XMLElement* items = fmi3 ? t : t->FirstChildElement("Enumeration");
+    ASSERT_NE(items, nullptr) << name;
+    std::set<std::string> values;
+    for (XMLElement* i = items->FirstChildElement("Item"); i; i = i->NextSiblingElement("Item")) {
+      EXPECT_NE(i->Attribute("name"), nullptr) << name;
+      values.insert(i->Attribute("value"));
+    }
+    EXPECT_FALSE(values.empty()) << name;
+    if (const char* start = typed->Attribute("start")) {
+      EXPECT_EQ(values.count(start), 1u) << name << " start " << start;
+    }
+    return;
+  }
+  ADD_FAILURE() << name << ": declaredType '" << declared << "' is not in TypeDefinitions";
+}
+
 // The rules of FMI 3.0 §2.4.7-2.4.8 / FMI 2.0 §2.2.7-2.2.8 that an exporter can get wrong.
 void checkRules(const Description& d, const std::string& kind) {
   SCOPED_TRACE(kind + (d.fmi3() ? " FMI 3.0" : " FMI 2.0"));
@@ -62,11 +88,20 @@ void checkRules(const Description& d, const std::string& kind) {
     EXPECT_TRUE(refs.insert(ref).second) << "value reference " << ref << " used twice";
     EXPECT_TRUE(names.insert(name).second) << "name " << name << " used twice";
     indexOf[ref] = indexOf.size() + 1;
-    XMLElement* typed = d.fmi3() ? v : v->FirstChildElement("Real");
+    XMLElement* typed = d.fmi3() ? v : v->FirstChildElement();
     ASSERT_NE(typed, nullptr) << name;
-    const char* unit = typed->Attribute("unit");
-    ASSERT_NE(unit, nullptr) << name << " has no unit";
-    EXPECT_EQ(units.count(unit), 1u) << name << ": unit '" << unit << "' is not in UnitDefinitions";
+    const std::string type = typed->Name();
+    if (type == "Float64" || type == "Real") {
+      const char* unit = typed->Attribute("unit");
+      ASSERT_NE(unit, nullptr) << name << " has no unit";
+      EXPECT_EQ(units.count(unit), 1u) << name << ": unit '" << unit << "' is not in UnitDefinitions";
+    } else {
+      // Only Float variables have units and may be continuous (FMI 3.0 §2.4.7.4, FMI 2.0 §2.2.7).
+      EXPECT_EQ(typed->Attribute("unit"), nullptr) << name;
+      EXPECT_STRNE(v->Attribute("variability"), "continuous") << name;
+      EXPECT_TRUE(std::set<std::string>({"Int64", "Integer", "Boolean", "String", "Enumeration"}).count(type)) << name;
+    }
+    if (type == "Enumeration") checkEnumeration(root, typed, d.fmi3(), name);
     const std::string causality = v->Attribute("causality"), initial = v->Attribute("initial") ? v->Attribute("initial") : "";
     EXPECT_NE(v->Attribute("variability"), nullptr) << name;
     if (causality == "independent") {

@@ -61,7 +61,7 @@ TEST_P(LagGain, VariablesDependenciesAndIgnoredTypesComeFromTheModelDescription)
   EXPECT_EQ(T->causality, Causality::parameter);
   EXPECT_EQ(T->variability, Variability::fixed);
   EXPECT_EQ(T->unit, "s");
-  EXPECT_EQ(T->start, 0.1);
+  EXPECT_EQ(T->start, Value(0.1));
   EXPECT_EQ(host::findVariable(d.info, "k")->unit, "1");
   EXPECT_EQ(host::findVariable(d.info, "y")->initial, Initial::calculated);
   // y: dependencies="" (state only); g: no attribute, so every input (the standard's default).
@@ -172,9 +172,10 @@ TEST_P(LagGain, LoggerMessagesReachTheRunLogWithTheInstanceName) {
   ASSERT_FALSE(lines.empty());
   EXPECT_EQ(lines[0], "lag|ok|logEvents|lag_gain (FMI " + std::string(version() == 3 ? "3.0" : "2.0") + ") instantiated");
   // The host's own count of what it ignores (the FMI 3.0 Int32), in the same log.
-  if (version() == 3)
+  if (version() == 3) {
     EXPECT_EQ(lines[1], "lag|warning|mechsim|1 variable(s) of a type or kind the host cannot exchange are ignored: steps (" +
                             std::string(intType()) + ")");
+  }
 }
 
 TEST_P(LagGain, TwoIslandsOfFmusGiveTheSameRowsOnTwoThreadsAsOnOne) {

@@ -62,19 +62,14 @@ class Fmu2Component final : public FmuComponent {
     terminate_ = b.function<fmi2ComponentFunction>("fmi2Terminate");
     get_ = b.function<fmi2GetRealFunction>("fmi2GetReal");
     set_ = b.function<fmi2SetRealFunction>("fmi2SetReal");
-    const auto& types = this->description().types;
-    if (types.count(VariableType::int64) + types.count(VariableType::enumeration) > 0) {
-      getInteger_ = b.function<fmi2GetIntegerFunction>("fmi2GetInteger");
-      setInteger_ = b.function<fmi2SetIntegerFunction>("fmi2SetInteger");
-    }
-    if (types.count(VariableType::boolean) > 0) {
-      getBoolean_ = b.function<fmi2GetBooleanFunction>("fmi2GetBoolean");
-      setBoolean_ = b.function<fmi2SetBooleanFunction>("fmi2SetBoolean");
-    }
-    if (types.count(VariableType::string) > 0) {
-      getString_ = b.function<fmi2GetStringFunction>("fmi2GetString");
-      setString_ = b.function<fmi2SetStringFunction>("fmi2SetString");
-    }
+    // The functions of the other types only where variables need them (a get-only FMU need not set).
+    using T = VariableType;
+    if (has(T::int64, T::enumeration, false)) getInteger_ = b.function<fmi2GetIntegerFunction>("fmi2GetInteger");
+    if (has(T::int64, T::enumeration, true)) setInteger_ = b.function<fmi2SetIntegerFunction>("fmi2SetInteger");
+    if (has(T::boolean, T::boolean, false)) getBoolean_ = b.function<fmi2GetBooleanFunction>("fmi2GetBoolean");
+    if (has(T::boolean, T::boolean, true)) setBoolean_ = b.function<fmi2SetBooleanFunction>("fmi2SetBoolean");
+    if (has(T::string, T::string, false)) getString_ = b.function<fmi2GetStringFunction>("fmi2GetString");
+    if (has(T::string, T::string, true)) setString_ = b.function<fmi2SetStringFunction>("fmi2SetString");
     doStep_ = b.function<fmi2DoStepFunction>("fmi2DoStep");
     booleanStatus_ = b.function<fmi2GetBooleanStatusFunction>("fmi2GetBooleanStatus");
     if (info().canGetAndSetState) {
@@ -126,6 +121,7 @@ class Fmu2Component final : public FmuComponent {
                       " is beyond the 32 bits of an FMI 2.0 Integer");
       integers_[k] = static_cast<fmi2Integer>(values[k]);
     }
+    if (setInteger_ == nullptr) return refuse("fmi2SetInteger: the FMU declares no variable of this type that can be set");
     return finish("fmi2SetInteger", setInteger_(instance_, refs, count, integers_.data()));
   }
   Status getInt64(const ValueRef* refs, std::size_t count, std::int64_t* values) noexcept override {
@@ -141,6 +137,7 @@ class Fmu2Component final : public FmuComponent {
         !reserve(count))
       return Status::error;
     for (std::size_t k = 0; k < count; ++k) integers_[k] = values[k] ? fmi2True : fmi2False;
+    if (setBoolean_ == nullptr) return refuse("fmi2SetBoolean: the FMU declares no variable of this type that can be set");
     return finish("fmi2SetBoolean", setBoolean_(instance_, refs, count, integers_.data()));
   }
   Status getBoolean(const ValueRef* refs, std::size_t count, bool* values) noexcept override {
@@ -154,6 +151,7 @@ class Fmu2Component final : public FmuComponent {
   Status setString(const ValueRef* refs, std::size_t count, const char* const* values) noexcept override {
     if (!admit("setString", kSettable) || !ofType("setString", refs, count, VariableType::string, VariableType::string))
       return Status::error;
+    if (setString_ == nullptr) return refuse("fmi2SetString: the FMU declares no variable of this type that can be set");
     return finish("fmi2SetString", setString_(instance_, refs, count, values));
   }
   Status getString(const ValueRef* refs, std::size_t count, const char** values) noexcept override {

@@ -26,19 +26,14 @@ class Fmu3Component final : public FmuComponent {
     terminate_ = b.function<fmi3InstanceFunction>("fmi3Terminate");
     get_ = b.function<fmi3GetFloat64Function>("fmi3GetFloat64");
     set_ = b.function<fmi3SetFloat64Function>("fmi3SetFloat64");
-    const auto& types = this->description().types;
-    if (types.count(VariableType::int64) + types.count(VariableType::enumeration) > 0) {
-      getInt64_ = b.function<fmi3GetInt64Function>("fmi3GetInt64");
-      setInt64_ = b.function<fmi3SetInt64Function>("fmi3SetInt64");
-    }
-    if (types.count(VariableType::boolean) > 0) {
-      getBoolean_ = b.function<fmi3GetBooleanFunction>("fmi3GetBoolean");
-      setBoolean_ = b.function<fmi3SetBooleanFunction>("fmi3SetBoolean");
-    }
-    if (types.count(VariableType::string) > 0) {
-      getString_ = b.function<fmi3GetStringFunction>("fmi3GetString");
-      setString_ = b.function<fmi3SetStringFunction>("fmi3SetString");
-    }
+    // The functions of the other types only where variables need them (a get-only FMU need not set).
+    using T = VariableType;
+    if (has(T::int64, T::enumeration, false)) getInt64_ = b.function<fmi3GetInt64Function>("fmi3GetInt64");
+    if (has(T::int64, T::enumeration, true)) setInt64_ = b.function<fmi3SetInt64Function>("fmi3SetInt64");
+    if (has(T::boolean, T::boolean, false)) getBoolean_ = b.function<fmi3GetBooleanFunction>("fmi3GetBoolean");
+    if (has(T::boolean, T::boolean, true)) setBoolean_ = b.function<fmi3SetBooleanFunction>("fmi3SetBoolean");
+    if (has(T::string, T::string, false)) getString_ = b.function<fmi3GetStringFunction>("fmi3GetString");
+    if (has(T::string, T::string, true)) setString_ = b.function<fmi3SetStringFunction>("fmi3SetString");
     doStep_ = b.function<fmi3DoStepFunction>("fmi3DoStep");
     if (info().canGetAndSetState) {
       getState_ = b.function<fmi3GetFMUStateFunction>("fmi3GetFMUState");
@@ -77,6 +72,7 @@ class Fmu3Component final : public FmuComponent {
     if (!admit("setInt64", kSettable) || !ofType("setInt64", refs, count, VariableType::int64, VariableType::enumeration) ||
         !validItems("setInt64", refs, count, values))
       return Status::error;
+    if (setInt64_ == nullptr) return refuse("fmi3SetInt64: the FMU declares no variable of this type that can be set");
     return finish("fmi3SetInt64", setInt64_(instance_, refs, count, values, count));
   }
   Status getInt64(const ValueRef* refs, std::size_t count, std::int64_t* values) noexcept override {
@@ -87,6 +83,7 @@ class Fmu3Component final : public FmuComponent {
   Status setBoolean(const ValueRef* refs, std::size_t count, const bool* values) noexcept override {
     if (!admit("setBoolean", kSettable) || !ofType("setBoolean", refs, count, VariableType::boolean, VariableType::boolean))
       return Status::error;
+    if (setBoolean_ == nullptr) return refuse("fmi3SetBoolean: the FMU declares no variable of this type that can be set");
     return finish("fmi3SetBoolean", setBoolean_(instance_, refs, count, values, count));
   }
   Status getBoolean(const ValueRef* refs, std::size_t count, bool* values) noexcept override {
@@ -97,6 +94,7 @@ class Fmu3Component final : public FmuComponent {
   Status setString(const ValueRef* refs, std::size_t count, const char* const* values) noexcept override {
     if (!admit("setString", kSettable) || !ofType("setString", refs, count, VariableType::string, VariableType::string))
       return Status::error;
+    if (setString_ == nullptr) return refuse("fmi3SetString: the FMU declares no variable of this type that can be set");
     return finish("fmi3SetString", setString_(instance_, refs, count, values, count));
   }
   Status getString(const ValueRef* refs, std::size_t count, const char** values) noexcept override {

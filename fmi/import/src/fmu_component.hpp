@@ -71,6 +71,15 @@ class FmuComponent : public Component {
   // True if every reference is a variable of type `a` or `b`; otherwise the message names the first
   // that is not, and its type. (A typed call reaches the FMU only with references of its type.)
   bool ofType(const char* call, const ValueRef* refs, std::size_t count, VariableType a, VariableType b) noexcept;
+  // Whether the FMU has variables of type a or b (only those it can set, if `settable`): the get/set
+  // functions of a type are resolved only when a variable needs them.
+  bool has(VariableType a, VariableType b, bool settable) const noexcept {
+    for (const auto& v : description_.info.variables)
+      if ((v.type == a || v.type == b) &&
+          (!settable || v.causality == Causality::parameter || v.causality == Causality::input))
+        return true;
+    return false;
+  }
   // Enumeration values that are none of the items are refused like NaN.
   bool validItems(const char* call, const ValueRef* refs, std::size_t count, const std::int64_t* values) noexcept;
   // The message to throw when instantiation returned NULL.

@@ -180,7 +180,6 @@ class DescriptionReader {
       if (auto [it, fresh] = refs_.emplace(ref, name); !fresh && r_.fmi3())
         r_.fail(e, "valueReference " + std::to_string(ref) + " is also that of '" + it->second + "'");
       byIndex_[index] = d_.info.variables.size();
-      d_.types.insert(v.type);
       d_.info.variables.push_back(std::move(v));
     }
   }

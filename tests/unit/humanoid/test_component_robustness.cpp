@@ -30,10 +30,14 @@ std::vector<ValueRef> outputs(const Component& c) {
   return refs;
 }
 
+// Every output as a number (the Boolean weld flags as 0/1).
 std::vector<double> read(Component& c) {
-  const auto refs = outputs(c);
-  std::vector<double> x(refs.size());
-  EXPECT_EQ(c.getReal(refs.data(), refs.size(), x.data()), Status::ok) << c.lastMessage();
+  std::vector<double> x;
+  for (ValueRef r : outputs(c)) {
+    Value value;
+    EXPECT_EQ(getValue(c, c.info().variables[r], value), Status::ok) << c.lastMessage();
+    x.push_back(toNumber(value));
+  }
   return x;
 }
 
@@ -173,11 +177,10 @@ TEST(HumanoidRobustness, ZmpWithoutNormalForceIsFlaggedUndefinedAndFinite) {
   for (Component* c : {static_cast<Component*>(&rig.id), static_cast<Component*>(&rig.plant)}) {
     const std::string kind = c->info().kind;
     auto value = [&](const std::string& name) {  // the inverse dynamics may repeat its warning
-      const ValueRef r = test::ref(*c, name);
-      double x = 0.0;
-      const Status s = c->getReal(&r, 1, &x);
+      Value x;
+      const Status s = getValue(*c, c->info().variables[test::ref(*c, name)], x);
       EXPECT_TRUE(s == Status::ok || (c == &rig.id && s == Status::warning)) << kind << " " << name << ": " << c->lastMessage();
-      return x;
+      return toNumber(x);
     };
     EXPECT_EQ(value("zmp.defined"), 0.0) << kind;
     EXPECT_EQ(value("weld.normal_positive"), 0.0) << kind;

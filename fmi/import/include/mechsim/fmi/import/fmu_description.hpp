@@ -9,7 +9,6 @@
 // left out. An output's `dependsOn` comes from ModelStructure; an output without a `dependencies`
 // attribute (or not listed) depends on every input, the standard's default.
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -36,7 +35,6 @@ struct FmuDescription {
   std::optional<double> startTime, stopTime, tolerance, stepSize;  // DefaultExperiment
   ComponentInfo info;
   std::vector<IgnoredVariable> ignored;
-  std::set<VariableType> types;  // of info.variables: the get/set functions the host resolves
 };
 
 // Parses `xml`; `source` names it in messages ("FMU 'x.fmu': modelDescription.xml"). Throws
