@@ -86,15 +86,17 @@ TEST_P(ReferenceFmu, CoSimulationMatchesFmusim) {
     rows = expected.rows.size() - 1;
   }
   ASSERT_EQ(sink.times().size(), rows);
-  // Every Float64 / Real output the host records (all of them by default) against fmusim's column.
-  // Tolerance: both importers make the same calls with the same step sizes, so the FMU computes the
-  // same numbers; fmusim prints 16 or 17 significant digits, hence 1e-15 relative (+1e-15 absolute).
+  // Every output the host records (all but String ones by default) against fmusim's column: Float64,
+  // Int64, Boolean and Enumeration values as numbers (a row holds them so; fmusim prints an
+  // enumeration's value). Tolerance: both importers make the same calls with the same step sizes,
+  // so the FMU computes the same numbers; fmusim prints 16 or 17 significant digits, hence 1e-15
+  // relative (+1e-15 absolute).
   std::size_t compared = 0;
   for (const auto& v : diagram.instances()[0].component->info().variables) {
-    if (v.causality != Causality::output) continue;
+    if (v.causality != Causality::output || v.type == VariableType::string) continue;
     const std::size_t c = expected.column(v.name);
     ASSERT_LT(c, expected.names.size()) << "fmusim did not record output '" << v.name << "'";
-    const auto values = sink.column("m." + v.name + " [" + v.unit + "]");
+    const auto values = sink.column("m." + v.name + " [" + (v.unit.empty() ? "1" : v.unit) + "]");
     for (std::size_t r = 0; r < values.size(); ++r) {
       const double want = std::strtod(expected.rows[r][c].c_str(), nullptr);  // subnormals too
       ASSERT_NEAR(values[r], want, 1e-15 * (1 + std::abs(want))) << v.name << " at t = " << sink.times()[r];
