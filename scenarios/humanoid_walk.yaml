@@ -11,8 +11,9 @@
 # 0.05 m behind S, toe 0.256 m ahead, half width 0.045 m). The balanced sway keeps the planned ZMP
 # 0.53 mm inside its nearest edges (the heel ~0.02 s after each exchange, and the sides); in closed
 # loop the smallest margin is 0.17 mm (at t = 0.829 s), so the default sole holds throughout, narrowly.
-# The plant warns once, at t0: the upright pelvis is the ZYZ singularity (theta_c = 0, humanoid.md §7), where
-# pelvis.psi = 0 and pelvis.phi.dot/theta.dot/psi.dot are NaN (not recorded; quaternion and omega are).
+# The upright pelvis is the ZYZ singularity (theta_c = 0, humanoid.md §7), where pelvis.psi = 0 and
+# pelvis.phi.dot/theta.dot/psi.dot are NaN; they are not recorded (quaternion and omega are), so the run
+# has no warning (recording them would give one, once).
 # Torques: between the support exchanges they are as smooth as those of the planned motion
 # (mean |second difference| / |first difference| 0.020 per 1 ms row; one-step loop gain
 # -(kd h + kp h^2/2) = -0.04, far from the -1 of an oscillation); at the exchanges they jump with the

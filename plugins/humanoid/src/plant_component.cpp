@@ -74,10 +74,14 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
             "max |dq| of init.* to satisfy the toe locks (the weld is taken where the stance foot starts)", init);
   // Declared last so that the value references above stay those of earlier versions.
   static const char* angleNames[] = {"phi", "theta", "psi"};
-  for (std::size_t i = 0; i < 3; ++i)
-    addOutput(std::string("pelvis.") + angleNames[i] + ".dot", &zyzRates_[i], "rad/s",
-              std::string("pelvis ZYZ rate d") + angleNames[i] + "/dt = (E^-1 omega); NaN where |sin theta| < zyz.singular_tol",
-              init);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const ValueRef rate = addOutput(std::string("pelvis.") + angleNames[i] + ".dot", &zyzRates_[i], "rad/s",
+                                    std::string("pelvis ZYZ rate d") + angleNames[i] +
+                                        "/dt = (E^-1 omega); NaN where |sin theta| < zyz.singular_tol",
+                                    init);
+    // The upright pelvis of every walk is at the singularity: only a reader of the rates is told.
+    explainUndefined(rate, [this] { return zyzSingularWarning(); });
+  }
   // Declared after everything else so that earlier value references stay those of version 1.1.
   addParameter("fd.jacobian_reuse", &jacobianReuse_, "1", sdk::kJacobianReuseDescription);
   declareSolverStatistics(solver_);
@@ -117,17 +121,12 @@ void PlantComponent::onExitInitialization() {
   initVelocityProjection_ = fd_->initialProjection().impactVelocity;
   initPositionProjection_ = fd_->initialPositionCorrection();
   updateStateOutputs();
-  if (zyzSingular_) warn(zyzSingularWarning());
 }
 
 void PlantComponent::step(double t, double h) {
   fd_->setInput(torques());
   fd_->advanceTo(t + h);
-  // Warn when the pelvis enters the ZYZ singularity, not on every step it stays there (the
-  // thesis's upright pelvis stays there the whole walk).
-  const bool wasSingular = zyzSingular_;
   updateStateOutputs();
-  if (zyzSingular_ && !wasSingular) warn(zyzSingularWarning());
 }
 
 void PlantComponent::updateStateOutputs() {
@@ -145,7 +144,6 @@ void PlantComponent::updateStateOutputs() {
     zyz_[i] = zyz.angles[static_cast<int>(i)];
     zyzRates_[i] = rates.rates[static_cast<int>(i)];
   }
-  zyzSingular_ = rates.singular;
   for (int j = 0; j < humanoid::kJoints; ++j) {
     joints_.q[static_cast<std::size_t>(j)] = q[7 + j];
     joints_.v[static_cast<std::size_t>(j)] = v[6 + j];
@@ -161,12 +159,7 @@ void PlantComponent::updateStateOutputs() {
 }
 
 std::string PlantComponent::zyzSingularWarning() const {
-  // θ ∈ [0, π]: the angles are on their degenerate branch exactly where the rates are singular.
-  humanoid::ZyzAngles z;
-  z.angles << zyz_[0], zyz_[1], zyz_[2];
-  z.degenerate = true;
-  return humanoid::zyzWarning("pelvis", z) + "; " +
-         humanoid::zyzRatesWarning("pelvis", zyz_[1], model_->parameters().zyzSingularTol) +
+  return humanoid::zyzRatesWarning("pelvis", zyz_[1], model_->parameters().zyzSingularTol) +
          " (quaternion and omega outputs stay valid)";
 }
 

@@ -261,7 +261,39 @@ Status ComponentBase::get(const char* call, const ValueRef* refs, std::size_t co
 }
 
 Status ComponentBase::getReal(const ValueRef* refs, std::size_t count, double* values) noexcept {
-  return get<double>("getReal", refs, count, values, [](double x) { return x; });
+  const Status s = get<double>("getReal", refs, count, values, [](double x) { return x; });
+  if (s != Status::ok || undefinedExplanations_.empty()) return s;
+  std::string why;
+  try {
+    why = explainUndefinedReads(refs, count);
+  } catch (const std::exception& e) {
+    return fail(Status::error, std::string("getReal: ") + e.what());
+  }
+  if (why.empty()) return s;
+  message_ = info_.kind + ": getReal: " + why;
+  return Status::warning;
+}
+
+void ComponentBase::explainUndefined(ValueRef ref, std::function<std::string()> reason) {
+  if (ref >= bindings_.size() || !std::holds_alternative<double*>(bindings_[ref].storage) ||
+      info_.variables[ref].causality != Causality::output)
+    throw std::invalid_argument("explainUndefined: reference " + std::to_string(ref) + " is not a Float64 output");
+  undefinedExplanations_.push_back({ref, std::move(reason)});
+}
+
+std::string ComponentBase::explainUndefinedReads(const ValueRef* refs, std::size_t count) {
+  const auto undefined = [&](const UndefinedExplanation& e) { return std::isnan(*std::get<double*>(bindings_[e.ref].storage)); };
+  for (UndefinedExplanation& e : undefinedExplanations_)
+    if (!undefined(e)) e.told = false;  // defined again: the next stretch of NaN values is reported anew
+  std::string why;
+  for (UndefinedExplanation& e : undefinedExplanations_) {
+    if (e.told || !undefined(e) || std::find(refs, refs + count, e.ref) == refs + count) continue;
+    const std::string reason = e.reason();
+    why += (why.empty() ? "" : "; ") + reason;
+    for (UndefinedExplanation& other : undefinedExplanations_)  // outputs undefined for the same reason
+      if (undefined(other) && other.reason() == reason) other.told = true;
+  }
+  return why;
 }
 
 Status ComponentBase::getInt64(const ValueRef* refs, std::size_t count, std::int64_t* values) noexcept {

@@ -90,11 +90,16 @@ struct Rig {
     wire(ik, plant, "init.");
     wire(id, plant, "", idStatus == Status::warning);
   }
-  // The gait's pelvis is upright, θ_c = 0: the plant starts at the ZYZ singularity and warns (humanoid.md
-  // §7).
+  // The gait's pelvis is upright, θ_c = 0: the plant starts at the ZYZ singularity (humanoid.md §7),
+  // an expected state and no warning until the ZYZ rates (NaN there) are read; then one, once.
   void exitPlant() {
-    ASSERT_EQ(plant.exitInitialization(), Status::warning) << plant.lastMessage();
+    ASSERT_EQ(plant.exitInitialization(), Status::ok) << plant.lastMessage();
+    double x = 0.0;
+    const ValueRef omega = test::ref(plant, "pelvis.wx"), rate = test::ref(plant, "pelvis.phi.dot");
+    EXPECT_EQ(plant.getReal(&omega, 1, &x), Status::ok) << plant.lastMessage();
+    ASSERT_EQ(plant.getReal(&rate, 1, &x), Status::warning);
     EXPECT_NE(plant.lastMessage().find("ZYZ rates singular at theta_c = 0"), std::string::npos) << plant.lastMessage();
+    EXPECT_EQ(plant.getReal(&rate, 1, &x), Status::ok) << "reported once per stretch of NaN values";
   }
 };
 

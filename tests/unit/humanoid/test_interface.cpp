@@ -155,14 +155,18 @@ Eigen::Vector3d plantVector(PlantComponent& plant, const std::string& a, const s
   return {test::get(plant, a), test::get(plant, b), test::get(plant, c)};
 }
 
-TEST(HumanoidInterface, PlantZyzRatesAreNanWithAWarningAtThetaZero) {
-  // The thesis's nominal pose, upright pelvis (θ_c = 0), turning about the vertical only.
+TEST(HumanoidInterface, PlantZyzRatesAreNanAndWarnWhenReadAtThetaZero) {
+  // The thesis's nominal pose, upright pelvis (θ_c = 0), turning about the vertical only. That state
+  // is expected: no warning, until the NaN ZYZ rates are read (humanoid.md §7), then one, once.
   PlantComponent plant;
   startPlantInFlight(plant, Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, 0.2));
-  ASSERT_EQ(plant.exitInitialization(), Status::warning) << plant.lastMessage();
+  ASSERT_EQ(plant.exitInitialization(), Status::ok) << plant.lastMessage();
+  double rate = 0.0;
+  const ValueRef phiDot = test::ref(plant, "pelvis.phi.dot");
+  ASSERT_EQ(plant.getReal(&phiDot, 1, &rate), Status::warning);
   const std::string m = plant.lastMessage();
-  for (const char* part : {"humanoid.plant", "pelvis", "ZYZ degenerate at theta = 0", "ZYZ rates singular at theta_c = 0",
-                           "zyz.singular_tol", "pelvis.phi.dot", "NaN"})
+  for (const char* part : {"humanoid.plant", "pelvis", "ZYZ rates singular at theta_c = 0", "zyz.singular_tol",
+                           "pelvis.phi.dot", "NaN", "quaternion and omega outputs stay valid"})
     EXPECT_NE(m.find(part), std::string::npos) << "'" << part << "' missing in: " << m;
   for (const char* n : {"pelvis.phi.dot", "pelvis.theta.dot", "pelvis.psi.dot"}) EXPECT_TRUE(std::isnan(test::get(plant, n))) << n;
   EXPECT_EQ(test::get(plant, "pelvis.psi"), 0.0);  // the degenerate branch
@@ -170,10 +174,12 @@ TEST(HumanoidInterface, PlantZyzRatesAreNanWithAWarningAtThetaZero) {
   EXPECT_EQ(test::get(plant, "pelvis.qw"), 1.0);
   EXPECT_EQ(test::get(plant, "pelvis.wz"), 0.2);
   // Spinning about the vertical keeps θ_c = 0 (up to round-off, far below zyz.singular_tol): the
-  // plant stays singular and does not repeat the warning on every step.
+  // plant stays singular and the warning is not repeated, for any of the three rates.
   for (int k = 0; k < 5; ++k) {
     ASSERT_EQ(plant.doStep(k * 1e-3, 1e-3), Status::ok) << plant.lastMessage();
-    EXPECT_TRUE(std::isnan(test::get(plant, "pelvis.theta.dot"))) << k;
+    const ValueRef thetaDot = test::ref(plant, "pelvis.theta.dot");
+    EXPECT_EQ(plant.getReal(&thetaDot, 1, &rate), Status::ok) << k << ": " << plant.lastMessage();
+    EXPECT_TRUE(std::isnan(rate)) << k;
   }
 }
 

@@ -1,10 +1,11 @@
-// ComponentBase: lifecycle enforcement, refusal of bad values, warnings from hooks, explicit-set
-// tracking and save/restore, on a small integrator component x' = u.
+// ComponentBase: lifecycle enforcement, refusal of bad values, warnings from hooks and from reads of
+// undefined outputs, explicit-set tracking and save/restore, on a small integrator component x' = u.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "mechsim/sdk/component_base.hpp"
 
@@ -20,20 +21,26 @@ class Integrator : public mechsim::sdk::ComponentBase {
     inputRef = addInput("u", &u, "1", "rate");
     outputRef = addOutput("x", &x, "1", "state");
     doubledRef = addOutput("twice_u", &twiceU, "1", "2 u (feedthrough)", {inputRef});
+    inverseRef = addOutput("inverse_u", &inverseU, "1", "1 / u; NaN at u = 0", {inputRef});
+    explainUndefined(inverseRef, [] { return std::string("inverse_u is undefined at u = 0"); });
   }
+  using ComponentBase::explainUndefined;
   using ComponentBase::isExplicitlySet;
-  mechsim::ValueRef gainRef, limitRef, inputRef, outputRef, doubledRef;
+  mechsim::ValueRef gainRef, limitRef, inputRef, outputRef, doubledRef, inverseRef;
 
  private:
   void onEnterInitialization(double, double, double) override {
     if (gain < 0) throw std::invalid_argument("parameter 'gain' must be >= 0");
   }
-  void evaluateOutputs() override { twiceU = 2.0 * u; }
+  void evaluateOutputs() override {
+    twiceU = 2.0 * u;
+    inverseU = u == 0.0 ? std::numeric_limits<double>::quiet_NaN() : 1.0 / u;
+  }
   void step(double, double h) override {
     x += gain * u * h;
     if (std::abs(x) > warnAbove) warn("x = " + std::to_string(x) + " exceeds warn_above");
   }
-  double gain = 1.0, warnAbove = 1e9, u = 0.0, x = 0.0, twiceU = 0.0;
+  double gain = 1.0, warnAbove = 1e9, u = 0.0, x = 0.0, twiceU = 0.0, inverseU = 0.0;
 };
 
 double get(Integrator& c, mechsim::ValueRef ref) {
@@ -107,6 +114,24 @@ TEST(ComponentBase, WarnFromAStepReturnsWarningAndKeepsTheStep) {
   EXPECT_NE(c.lastMessage().find("exceeds warn_above"), std::string::npos) << c.lastMessage();
   EXPECT_DOUBLE_EQ(get(c, c.outputRef), 0.2);
   EXPECT_EQ(c.doStep(0.2, 0.1), Status::warning);  // still above: warned again
+}
+
+TEST(ComponentBase, ReadingAnUndefinedOutputWarnsOncePerStretch) {
+  Integrator c;
+  ASSERT_EQ(c.enterInitialization(0.0, 0.0, 1.0), Status::ok);
+  ASSERT_EQ(c.exitInitialization(), Status::ok);  // u = 0: inverse_u is NaN, but nobody read it
+  double x = 0.0;
+  EXPECT_EQ(c.getReal(&c.doubledRef, 1, &x), Status::ok) << "other outputs read without a word";
+  EXPECT_EQ(c.getReal(&c.inverseRef, 1, &x), Status::warning);
+  EXPECT_NE(c.lastMessage().find("inverse_u is undefined at u = 0"), std::string::npos) << c.lastMessage();
+  EXPECT_TRUE(std::isnan(x));
+  EXPECT_EQ(c.getReal(&c.inverseRef, 1, &x), Status::ok) << "the same stretch of NaN values is reported once";
+  set(c, c.inputRef, 2.0);
+  EXPECT_EQ(c.getReal(&c.inverseRef, 1, &x), Status::ok);
+  EXPECT_EQ(x, 0.5);
+  set(c, c.inputRef, 0.0);
+  EXPECT_EQ(c.getReal(&c.inverseRef, 1, &x), Status::warning) << "a new stretch is reported anew";
+  EXPECT_THROW(c.explainUndefined(c.inputRef, [] { return std::string(); }), std::invalid_argument);
 }
 
 TEST(ComponentBase, TracksExplicitlySetVariables) {

@@ -33,7 +33,8 @@ Stimulus startInputs(const ComponentInfo& info) {
   return s;
 }
 
-std::string readNumbers(Component& c, const std::vector<ValueRef>& refs, std::vector<double>& values) {
+std::string readNumbers(Component& c, const std::vector<ValueRef>& refs, std::vector<double>& values,
+                        std::string* warning) {
   values.assign(refs.size(), 0.0);
   std::vector<ValueRef> reals;
   std::vector<std::size_t> at;
@@ -47,12 +48,16 @@ std::string readNumbers(Component& c, const std::vector<ValueRef>& refs, std::ve
       continue;
     }
     Value value;
-    if (auto e = callError(c, "get('" + v->name + "')", getValue(c, *v, value)); !e.empty()) return e;
+    const Status s = getValue(c, *v, value);
+    if (auto e = callError(c, "get('" + v->name + "')", s); !e.empty()) return e;
+    if (s == Status::warning && warning) *warning += (warning->empty() ? "" : "; ") + c.lastMessage();
     if (const std::int64_t* n = std::get_if<std::int64_t>(&value)) values[k] = static_cast<double>(*n);
     if (const bool* b = std::get_if<bool>(&value)) values[k] = *b ? 1.0 : 0.0;
   }
   std::vector<double> row(reals.size());
-  if (auto e = callError(c, "getReal", c.getReal(reals.data(), reals.size(), row.data())); !e.empty()) return e;
+  const Status s = c.getReal(reals.data(), reals.size(), row.data());
+  if (auto e = callError(c, "getReal", s); !e.empty()) return e;
+  if (s == Status::warning && warning) *warning += (warning->empty() ? "" : "; ") + c.lastMessage();
   for (std::size_t k = 0; k < reals.size(); ++k) values[at[k]] = row[k];
   return {};
 }
@@ -69,10 +74,10 @@ std::string callError(const Component& c, const std::string& call, Status s) {
 }
 
 std::string record(Component& c, double t, Status status, Trace& trace) {
-  const std::string warning = status == Status::warning ? c.lastMessage() : std::string();
+  std::string warning = status == Status::warning ? c.lastMessage() : std::string();
   const auto outs = refsWith(c.info(), Causality::output);
   std::vector<double> row;
-  if (auto e = readNumbers(c, outs, row); !e.empty()) return "reading the outputs: " + e;
+  if (auto e = readNumbers(c, outs, row, &warning); !e.empty()) return "reading the outputs: " + e;
   trace.times.push_back(t);
   trace.outputs.push_back(std::move(row));
   trace.warnings.push_back(warning);

@@ -26,7 +26,10 @@ struct Stimulus {
 Stimulus startInputs(const ComponentInfo& info);
 // Reads `refs` into `values` through the get call of each one's type, as numbers: Int64 and
 // Enumeration values, Boolean 0/1, String 0 (the kit compares no text). "" or the call that failed.
-std::string readNumbers(Component& c, const std::vector<ValueRef>& refs, std::vector<double>& values);
+// A read that warns (an output read while undefined, sdk::ComponentBase::explainUndefined) adds its
+// message to *warning when given.
+std::string readNumbers(Component& c, const std::vector<ValueRef>& refs, std::vector<double>& values,
+                        std::string* warning = nullptr);
 // Every input moved off its start value by 1e-3 · max(1, |start|), so two instances differ.
 Stimulus perturbedInputs(const ComponentInfo& info);
 
@@ -42,8 +45,8 @@ std::string callError(const Component& c, const std::string& call, Status s);
 
 // setReal of every input of the stimulus; "" or the reason it failed.
 std::string setInputs(Component& c, const Stimulus& inputs);
-// Appends the outputs at time t, and the warning `status` of the call that led there, to the trace;
-// "" or the reason getReal failed.
+// Appends the outputs at time t, and the warnings of the call that led there (`status`) and of the
+// reads, to the trace; "" or the reason getReal failed.
 std::string record(Component& c, double t, Status status, Trace& trace);
 // Whether a warning up to row `row` of the trace names variable `name` (as a whole word).
 bool warnedAbout(const Trace& trace, std::size_t row, const std::string& name);

@@ -39,7 +39,7 @@ class PlantComponent final : public HumanoidComponent {
   void restoreInternalState(const std::vector<double>& values) override;
   void evaluateOutputs() override;  // the weld wrench, ZMP and flags under the current torques
   void updateStateOutputs();  // after each change of the state
-  std::string zyzSingularWarning() const;  // the pelvis at the ZYZ singularity (humanoid.md §7)
+  std::string zyzSingularWarning() const;  // why the ZYZ rates are NaN (humanoid.md §7)
   Eigen::VectorXd torques() const;
 
   double rtol_ = 1e-7, atol_ = 1e-7, contactMode_ = 0, stepTime_ = 0.5, firstStance_ = 0;
@@ -49,7 +49,6 @@ class PlantComponent final : public HumanoidComponent {
   JointVariables init_;
   FrameVariables pelvis_;
   std::array<double, 3> zyz_{}, zyzRates_{};
-  bool zyzSingular_ = false;  // of the current state (restoreState recomputes it)
   JointVariables joints_;
   std::array<double, 6> wrench_{};
   ContactMonitors monitors_;

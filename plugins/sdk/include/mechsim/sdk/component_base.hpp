@@ -8,6 +8,7 @@
 // and overrides the hooks below. Hooks may throw std::exception: the base
 // turns it into Status::error with the message, so nothing escapes across the plugin boundary.
 #include <cstdint>
+#include <functional>
 #include <initializer_list>
 #include <string>
 #include <type_traits>
@@ -102,6 +103,12 @@ class ComponentBase : public Component {
   // Makes the current hook's call return Status::warning with this message (the work is kept), e.g.
   // a crank passing its dead centre during a step.
   void warn(std::string message) { pendingWarning_ = std::move(message); }
+  // Float64 output `ref` is NaN in states where it is undefined (a singular parametrisation's rates):
+  // reading it while NaN returns Status::warning with `reason()`, once per stretch of NaN values
+  // (for every output undefined for the same reason).
+  // So only a user who reads it (records or connects it) is told, and an expected state of the
+  // component, where nobody needs that output, is no warning.
+  void explainUndefined(ValueRef ref, std::function<std::string()> reason);
   // True once setReal has written this variable (so a named parameter set is only overridden by
   // values the user actually gave, even when they equal another set's value).
   bool isExplicitlySet(ValueRef ref) const { return ref < bindings_.size() && bindings_[ref].set; }
@@ -116,6 +123,13 @@ class ComponentBase : public Component {
     Storage storage;
     bool set = false;
   };
+  struct UndefinedExplanation {
+    ValueRef ref;
+    std::function<std::string()> reason;
+    bool told = false;  // this stretch of NaN values has been reported
+  };
+  // The warning for the explained outputs among refs that are NaN now (empty: none newly NaN).
+  std::string explainUndefinedReads(const ValueRef* refs, std::size_t count);
   template <class T>
   static constexpr VariableType typeOf() {
     static_assert(std::is_same_v<T, std::int64_t> || std::is_same_v<T, bool> || std::is_same_v<T, std::string>,
@@ -148,6 +162,7 @@ class ComponentBase : public Component {
   double firstStepSize_ = 0.0;
   bool outputsStale_ = true;
   std::string message_;
+  std::vector<UndefinedExplanation> undefinedExplanations_;
   std::string pendingWarning_;
 };
 
