@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "mechsim/host/error.hpp"
+#include "strict_yaml.hpp"
 
 namespace mechsim::host {
 
@@ -20,6 +21,27 @@ namespace {
 bool wholeSteps(const Experiment& e) {
   const double steps = (e.stop - e.start) / e.step;
   return std::abs(steps - std::round(steps)) <= 1e-9 * std::max(1.0, steps);
+}
+
+// "" if every t_k = start + k step (k = 0 … n) is a distinct double with k exact, else why not:
+// more than 2^53 steps (k no longer exact), or a step below the spacing of doubles at the largest
+// |t| (t + step == t, or unevenly rounded times).
+std::string timeGridError(const Experiment& e) {
+  std::ostringstream os;
+  os.precision(17);
+  const double steps = (e.stop - e.start) / e.step;
+  if (!(steps <= 9007199254740992.0)) {
+    os << "(stop - start) / step = " << steps << " steps, more than 2^53: the step index is not exact";
+    return os.str();
+  }
+  const double largest = std::max(std::abs(e.start), std::abs(e.stop));
+  const double spacing = std::nextafter(largest, INFINITY) - largest;
+  if (!(e.step >= 4.0 * spacing)) {
+    os << "a step of " << e.step << " s is below 4 times the spacing of doubles (" << spacing << " s) at t = "
+       << largest << " s: the times t = start + k step cannot be told apart";
+    return os.str();
+  }
+  return {};
 }
 
 const std::string kDegSuffix = "_deg";
@@ -123,6 +145,7 @@ Experiment readExperiment(const Reader& r, const YAML::Node& n) {
     os << "experiment.stop (" << e.stop << ") must be greater than experiment.start (" << e.start << ")";
     r.fail(stop, os.str());
   }
+  if (const std::string grid = timeGridError(e); !grid.empty()) r.fail(step, "experiment: " + grid);
   if (!wholeSteps(e)) {
     os << "experiment: stop - start = " << e.stop - e.start << " s is not a whole number of steps of "
        << e.step << " s";
@@ -227,12 +250,7 @@ Scenario readScenario(const Reader& r, const YAML::Node& root, const std::string
 }  // namespace
 
 Scenario parseScenario(const std::string& text, const std::string& fileName) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw HostError(fileName + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = loadStrictYaml(text, fileName);
   try {
     return readScenario(Reader(fileName), root, fileName);
   } catch (const YAML::Exception& e) {  // e.g. a key that is itself a collection
@@ -241,6 +259,15 @@ Scenario parseScenario(const std::string& text, const std::string& fileName) {
 }
 
 Scenario loadScenario(const std::filesystem::path& file) {
+  // Not /dev/zero, a pipe or a folder: a regular file of a size a scenario can have.
+  constexpr std::uintmax_t kMaxScenarioBytes = 16u << 20;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw HostError("scenario file '" + file.string() + "' " +
+                    (std::filesystem::exists(file, ec) ? "is not a regular file" : "does not exist"));
+  if (const std::uintmax_t size = std::filesystem::file_size(file, ec); !ec && size > kMaxScenarioBytes)
+    throw HostError("scenario file '" + file.string() + "' has " + std::to_string(size) +
+                    " bytes, more than the 16 MiB a scenario may have");
   std::ifstream in(file);
   if (!in) throw HostError("scenario file '" + file.string() + "' cannot be opened");
   std::stringstream text;
@@ -261,6 +288,7 @@ void applyStop(Scenario& scenario, const std::string& stopText) {
     os << "must be greater than experiment.start (" << e.start << " s)";
     throw HostError(os.str());
   }
+  if (const std::string grid = timeGridError(shortened); !grid.empty()) throw HostError(os.str() + grid);
   if (!wholeSteps(shortened)) {
     os << "stop - start is not a whole number of steps of " << e.step << " s";
     throw HostError(os.str());

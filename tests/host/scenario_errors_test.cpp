@@ -312,6 +312,56 @@ TEST(ScenarioErrors, ValueOfTheWrongType) {
   }
 }
 
+// Stricter than yaml-cpp: one document, no duplicate key at any level (yaml-cpp keeps the first),
+// no quoted value left open (yaml-cpp closes it at the end), and a time grid whose every
+// t_k = start + k step is a distinct double with k exact.
+TEST(ScenarioErrors, StrictReader) {
+  const std::string one = "components:\n  - {name: a, kind: fixture.source}\n";
+  const struct {
+    std::string yaml, message;
+  } cases[] = {
+      {kExperiment + "experiment: {start: 0, stop: 2, step: 0.5}\n" + one, ":2: duplicate key 'experiment' (first at line 1)"},
+      {kExperiment + "components:\n  - {name: a, kind: fixture.source, kind: fixture.gain}\n",
+       ":3: duplicate key 'kind' (first at line 3)"},
+      {kExperiment + "components:\n  - name: a\n    kind: fixture.source\n    parameters: {slope: 1, slope: 2}\n",
+       ":5: duplicate key 'slope' (first at line 5)"},
+      {kExperiment + one + "---\n" + kExperiment + one, ":5: a second YAML document (after '---')"},
+      {kExperiment + one + "output: 'results.csv\n", ":4: quoted value without its closing ' before the end of the file"},
+      {kExperiment + one + "output: \"results.csv\n", ":4: quoted value without its closing \" before the end of the file"},
+      {"experiment: {start: 0, stop: 1e30, step: 1}\n" + one,
+       ":1: experiment: (stop - start) / step = 1e+30 steps, more than 2^53: the step index is not exact"},
+      {"experiment: {start: 1e17, stop: 1.00000000000001e17, step: 1}\n" + one,
+       ":1: experiment: a step of 1 s is below 4 times the spacing of doubles (16 s) at t = 1.0000000000000099e+17 s"},
+  };
+  for (const auto& c : cases) {
+    std::string file;
+    EXPECT_THAT(errorOf(c.yaml, file), HasSubstr(file + c.message)) << c.yaml;
+  }
+  // Quotes that close, a quote inside '' and an escaped one inside "", are accepted.
+  EXPECT_NO_THROW(parseScenario(kExperiment + one + "output: 'it''s.csv'\n", "q.yaml"));
+  EXPECT_NO_THROW(parseScenario(kExperiment + one + "output: \"a\\\"b.csv\"\n", "q.yaml"));
+}
+
+TEST(ScenarioErrors, ScenarioFileThatIsNotOne) {
+  // Not read until memory runs out: a device, a folder, a file beyond 16 MiB (sparse, so cheap).
+  const fs::path dir = scratchDir();
+  const fs::path big = dir / "big.yaml";
+  writeFile(big, kExperiment);
+  fs::resize_file(big, (16u << 20) + 1);
+  for (const auto& [file, message] : std::vector<std::pair<fs::path, std::string>>{
+           {"/dev/zero", "is not a regular file"},
+           {dir, "is not a regular file"},
+           {dir / "missing.yaml", "does not exist"},
+           {big, "has 16777217 bytes, more than the 16 MiB a scenario may have"}}) {
+    try {
+      loadScenario(file);
+      ADD_FAILURE() << file << " accepted";
+    } catch (const HostError& e) {
+      EXPECT_EQ(std::string(e.what()), "scenario file '" + file.string() + "' " + message);
+    }
+  }
+}
+
 TEST(ScenarioErrors, OverrideOfTheWrongType) {
   for (const auto& [assignment, message] : std::vector<std::pair<std::string, std::string>>{
            {"t.count=1.5", "'count' is Int64, but '1.5' is not a whole number"},

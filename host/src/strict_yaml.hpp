@@ -1,0 +1,13 @@
+#pragma once
+// YAML as a scenario file needs it, stricter than yaml-cpp's defaults: exactly one document, no
+// duplicate keys at any level (yaml-cpp keeps the first silently) and no quoted scalar left open at
+// the end of the text (yaml-cpp closes it there). Every refusal is a HostError naming file:line.
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+namespace mechsim::host {
+
+YAML::Node loadStrictYaml(const std::string& text, const std::string& fileName);
+
+}  // namespace mechsim::host
