@@ -1,4 +1,5 @@
 // mechsim: runs co-simulation scenarios of plugin components (see host/README.md).
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <map>
@@ -34,6 +35,9 @@ const char* kUsage =
 
 int main(int argc, char** argv) {
   using namespace mechsim::cli;
+  // A file-size limit (ulimit -f) must not kill the run: a write beyond it then fails with EFBIG,
+  // which the results writer reports, keeping every complete row.
+  std::signal(SIGXFSZ, SIG_IGN);
   const std::vector<std::string> all(argv + 1, argv + argc);
   if (all.empty()) {
     std::cerr << kUsage;

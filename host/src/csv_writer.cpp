@@ -1,36 +1,59 @@
 #include "mechsim/host/csv_writer.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <optional>
+#include <sstream>
 
 #include "mechsim/host/error.hpp"
 #include "mechsim/value.hpp"
 
 namespace mechsim::host {
 
-CsvWriter::CsvWriter(const std::filesystem::path& file) : path_(file), file_(std::fopen(file.c_str(), "w")) {
-  if (file_ == nullptr)
-    throw HostError("results file '" + file.string() + "' cannot be created: " + std::strerror(errno));
-  std::setvbuf(file_, nullptr, _IONBF, 0);  // every row goes out in one write, whatever its width
+CsvWriter::CsvWriter(const std::filesystem::path& file)
+    : path_(file), fd_(::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666)) {
+  if (fd_ < 0) throw HostError("results file '" + file.string() + "' cannot be created: " + std::strerror(errno));
 }
 
-CsvWriter::~CsvWriter() { std::fclose(file_); }
+CsvWriter::~CsvWriter() { ::close(fd_); }
 
-void CsvWriter::check() {
-  if (std::fflush(file_) != 0 || std::ferror(file_))
-    throw HostError("results file '" + path_.string() + "': write failed: " + std::strerror(errno));
+void CsvWriter::write(const char* data, std::size_t size, std::optional<double> rowTime) {
+  ssize_t n = ::write(fd_, data, size);
+  // A short write (the disk or a file-size limit reached mid-row): the rest, once, for the reason.
+  if (n > 0 && n < static_cast<ssize_t>(size)) {
+    const ssize_t rest = ::write(fd_, data + n, size - static_cast<std::size_t>(n));
+    n = rest < 0 ? -1 : n + rest;
+  }
+  if (n == static_cast<ssize_t>(size)) {
+    written_ += static_cast<off_t>(size);
+    return;
+  }
+  // Disk full, a file-size limit (EFBIG; the CLI ignores SIGXFSZ) or an I/O error: cut a partly
+  // written row off again, so that the file ends at the last complete row.
+  const std::string reason =
+      n < 0 ? std::strerror(errno) : "only " + std::to_string(n) + " of " + std::to_string(size) + " bytes written";
+  std::ostringstream os;
+  os.precision(17);
+  os << "results file '" << path_.string() << "': writing ";
+  if (rowTime) os << "the row at t = " << *rowTime << " s";
+  else os << "the header";
+  os << " failed: " << reason;
+  if (::ftruncate(fd_, written_) != 0 && errno != EINVAL)  // EINVAL: a device such as /dev/full
+    os << "; the partial row could not be removed: " << std::strerror(errno);
+  else os << "; the file ends at the last complete row";
+  throw HostError(os.str());
 }
 
 void CsvWriter::begin(const std::vector<std::string>& labels) {
-  std::fputs("time [s]", file_);
-  for (const auto& l : labels) {
-    std::fputc(',', file_);
-    std::fputs(l.c_str(), file_);
-  }
-  std::fputc('\n', file_);
-  check();
+  std::string header = "time [s]";
+  for (const auto& l : labels) header += "," + l;
+  header += '\n';
+  write(header.data(), header.size(), std::nullopt);
 }
 
 void CsvWriter::row(double time, const std::vector<double>& values) {
@@ -53,8 +76,7 @@ void CsvWriter::row(double time, const std::vector<double>& values) {
     else out = std::to_chars(out, end, values[k], std::chars_format::general, 17).ptr;
   }
   *out++ = '\n';
-  std::fwrite(line_.data(), 1, static_cast<std::size_t>(out - line_.data()), file_);
-  check();
+  write(line_.data(), static_cast<std::size_t>(out - line_.data()), time);
 }
 
 }  // namespace mechsim::host

@@ -2,6 +2,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "host_test_support.hpp"
 
 namespace mechsim::host::test {
@@ -102,6 +104,64 @@ TEST(Cli, OutputNeverOverwritesTheScenarioOrAPlugin) {
   EXPECT_EQ(fmu.exitCode, 1);
   EXPECT_THAT(fmu.output, HasSubstr("is plugin 'host_fixture'")) << fmu.output;
   EXPECT_EQ(fs::file_size(plugin), fs::file_size(kFixturePlugin));
+}
+
+// A scenario whose rows are wider than 4 KiB: `gains` gain blocks on one source, every output
+// recorded (two per gain), over `stop` s in steps of 1 ms.
+std::string wideScenario(int gains, double stop) {
+  std::string yaml = "experiment: {stop: " + std::to_string(stop) + ", step: 0.001}\ncomponents:\n"
+                     "  - {name: src, kind: fixture.source, parameters: {slope: 0.3333333333333333}}\n";
+  std::string connections;
+  for (int i = 0; i < gains; ++i) {
+    yaml += "  - {name: g" + std::to_string(i) + ", kind: fixture.gain, parameters: {k: 0.1234567890123}}\n";
+    connections += (connections.empty() ? "" : ", ") + std::string("src.out -> g") + std::to_string(i) + ".in";
+  }
+  return yaml + "connections: [" + connections + "]\n";
+}
+
+// Every line of `csv` ends with a newline and has as many fields as the header.
+void expectOnlyCompleteRows(const fs::path& csv) {
+  const std::string text = readFile(csv);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n') << "the last row is torn";
+  const auto lines = readLines(csv);
+  const auto fields = [](const std::string& l) { return std::count(l.begin(), l.end(), ',') + 1; };
+  for (std::size_t i = 1; i < lines.size(); ++i) ASSERT_EQ(fields(lines[i]), fields(lines[0])) << "row " << i;
+}
+
+TEST(Cli, WriteFailuresStopTheRunAtTheLastCompleteRow) {
+  const fs::path dir = scratchDir();
+  const fs::path scenario = writeFile(dir / "wide.yaml", wideScenario(100, 1.0));
+  // A file-size limit of 64 KiB (ulimit -f counts 512-byte blocks): SIGXFSZ does not kill the run.
+  const fs::path csv = dir / "limited.csv";
+  const CommandResult limited =
+      runMechsim("run '" + scenario.string() + "' --threads 1 -o '" + csv.string() + "'" + kPlugins, "ulimit -f 128 &&");
+  EXPECT_EQ(limited.exitCode, 1) << limited.output;
+  EXPECT_THAT(limited.output, HasSubstr("results file '" + csv.string() + "': writing the row at t = "));
+  EXPECT_THAT(limited.output, HasSubstr("failed: File too large; the file ends at the last complete row"));
+  EXPECT_LE(fs::file_size(csv), 128u * 512u);
+  expectOnlyCompleteRows(csv);
+  EXPECT_GT(readLines(csv).size(), 2u);
+  // A full device fails at the header.
+  const CommandResult full = runMechsim("run '" + scenario.string() + "' -o /dev/full" + kPlugins);
+  EXPECT_EQ(full.exitCode, 1);
+  EXPECT_THAT(full.output, HasSubstr("results file '/dev/full': writing the header failed: No space left on device"));
+}
+
+TEST(Cli, KillNineLeavesNoPartialRow) {
+  // Rows of about 5 kB, each written by one write call: whenever the run is killed, the file holds
+  // whole rows only.
+  const fs::path dir = scratchDir();
+  const fs::path scenario = writeFile(dir / "wide.yaml", wideScenario(100, 1000.0));
+  const fs::path csv = dir / "killed.csv";
+  const CommandResult r = mechsim::test::runCommand(
+      "'" + std::string(MECHSIM_BINARY) + "' run '" + scenario.string() + "' --threads 1 -o '" + csv.string() + "'" +
+      kPlugins + " & pid=$!; sleep 0.5; kill -9 $pid; wait $pid; echo killed");
+  EXPECT_THAT(r.output, HasSubstr("killed"));
+  ASSERT_TRUE(fs::exists(csv));
+  EXPECT_GT(readLines(csv).size(), 10u) << "the run did not get going before the kill";
+  EXPECT_GT(readLines(csv).back().size(), 4096u);
+  expectOnlyCompleteRows(csv);
 }
 
 TEST(Cli, InvalidScenarioExitsWithOneNamingFileAndLine) {

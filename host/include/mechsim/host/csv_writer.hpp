@@ -1,10 +1,14 @@
 #pragma once
 // Results as CSV: header `time [s],comp.var [unit],...`, one row per communication point with
 // 17 significant digits (doubles round-trip exactly; Int64 and Boolean values are whole numbers, an
-// Enumeration is written as its item's name), each row written by one unbuffered write so
-// that a run that fails at t keeps every row before t, and no row is torn.
-#include <cstdio>
+// Enumeration is written as its item's name), each row written by one write(2) call so that a run
+// that fails (or is killed) at t keeps every row before t and no row is torn. A failed write (disk
+// full, file-size limit, I/O error) throws HostError naming the file and the row's time, with the
+// file cut back to its last complete row.
+#include <sys/types.h>
+
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,10 +29,12 @@ class CsvWriter : public ResultSink {
   void row(double time, const std::vector<double>& values) override;
 
  private:
-  void check();
+  // One write(2) of the whole text; rowTime names the row in a failure (none: the header).
+  void write(const char* data, std::size_t size, std::optional<double> rowTime);
 
   std::filesystem::path path_;
-  std::FILE* file_;
+  int fd_;
+  off_t written_ = 0;  // bytes of complete rows (and the header) in the file
   std::string line_;  // the row being formatted
   std::vector<const VariableInfo*> variables_;  // per column, if columns() was called
 };
