@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <boost/dll/shared_library.hpp>
+#include <chrono>
 #include <cstdlib>
 #include <set>
 #include <sstream>
 #include <system_error>
+
+#include "plugin_probe.hpp"
 
 namespace mechsim::host {
 
@@ -62,7 +65,12 @@ std::shared_ptr<const Plugin> Plugin::load(const fs::path& file) {
   }
   if (!library->library.has(kEntryPoint))
     refuse(absolute, std::string("not a mechsim plugin (no '") + kEntryPoint + "' entry point)");
-  const PluginDescriptor* descriptor = library->library.get_alias<PluginEntry>(kEntryPoint)();
+  const PluginDescriptor* descriptor = nullptr;
+  try {
+    descriptor = library->library.get_alias<PluginEntry>(kEntryPoint)();
+  } catch (const std::exception& e) {
+    refuse(absolute, std::string("the entry point threw: ") + e.what());
+  }
   if (descriptor == nullptr) refuse(absolute, "entry point returned no descriptor");
 
   // abiMajor/abiMinor sit at fixed offsets in every ABI version: read them before anything else.
@@ -138,6 +146,12 @@ void PluginRegistry::addPath(const fs::path& folderOrFile) {
 }
 
 bool PluginRegistry::addFile(const fs::path& file) {
+  // Generous for a load (tens of milliseconds), short enough that a hanging file does not look like a hung host.
+  constexpr std::chrono::milliseconds kProbeTimeout{10000};
+  if (const std::string refused = probePluginInChild(file, kProbeTimeout); !refused.empty()) {
+    failures_.push_back({file, refused});
+    return false;
+  }
   std::shared_ptr<const Plugin> plugin;
   try {
     plugin = Plugin::load(file);

@@ -2,6 +2,8 @@
 # fixtures/ (their own folders) and, where present, the real blocks plugin from the build.
 set(MECHSIM_HOST_FIXTURE_DIR ${CMAKE_BINARY_DIR}/tests/host/plugins CACHE INTERNAL "host fixture plugin folder")
 set(MECHSIM_HOST_BROKEN_DIR ${CMAKE_BINARY_DIR}/tests/host/broken-plugins CACHE INTERNAL "broken plugin folder")
+set(MECHSIM_HOST_CRASHING_DIR ${CMAKE_BINARY_DIR}/tests/host/crashing-plugins CACHE INTERNAL "plugins that crash loading")
+set(MECHSIM_HOST_HANGING_DIR ${CMAKE_BINARY_DIR}/tests/host/hanging-plugins CACHE INTERNAL "a plugin that hangs loading")
 add_subdirectory(fixtures)
 
 set(sources plugin_loader_test.cpp scenario_errors_test.cpp scenario_parameters_test.cpp master_test.cpp csv_writer_test.cpp
@@ -24,6 +26,8 @@ target_include_directories(host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(host_tests PRIVATE
   MECHSIM_HOST_FIXTURE_DIR="${MECHSIM_HOST_FIXTURE_DIR}"
   MECHSIM_HOST_BROKEN_DIR="${MECHSIM_HOST_BROKEN_DIR}"
+  MECHSIM_HOST_CRASHING_DIR="${MECHSIM_HOST_CRASHING_DIR}"
+  MECHSIM_HOST_HANGING_DIR="${MECHSIM_HOST_HANGING_DIR}"
   MECHSIM_BUILD_PLUGIN_DIR="${MECHSIM_PLUGIN_DIR}"
   MECHSIM_BINARY="$<TARGET_FILE:mechsim>"
   MECHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -209,6 +209,21 @@ TEST(Cli, RunGoesOnPastBrokenPlugins) {
   EXPECT_THAT(r.output, HasSubstr("warning: plugin file"));
 }
 
+TEST(Cli, EveryCommandSurvivesPluginsThatCrashWhileLoading) {
+  const fs::path dir = scratchDir();
+  const fs::path scenario = writeFile(dir / "s.yaml", kScenario);
+  const std::string crashing = kPlugins + " --plugin-path '" + kCrashingDir.string() + "'";
+  for (const std::string& command :
+       {"list" + crashing, "describe fixture.gain" + crashing,
+        "run '" + scenario.string() + "' -o '" + (dir / "r.csv").string() + "'" + crashing,
+        "export-fmu fixture.gain -o '" + (dir / "g.fmu").string() + "'" + crashing}) {
+    const CommandResult r = runMechsim(command);
+    EXPECT_EQ(r.exitCode, 0) << command << "\n" << r.output;
+    EXPECT_THAT(r.output, HasSubstr("libmechsim_host_crash_on_load.so': loading it crashed the probing process"))
+        << command;
+  }
+}
+
 TEST(Cli, DescribeShowsVariablesAndPorts) {
   const CommandResult r = runMechsim("describe fixture.gain" + kPlugins);
   ASSERT_EQ(r.exitCode, 0) << r.output;

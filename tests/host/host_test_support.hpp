@@ -21,6 +21,8 @@ namespace fs = std::filesystem;
 
 inline const fs::path kFixtureDir = MECHSIM_HOST_FIXTURE_DIR;
 inline const fs::path kBrokenDir = MECHSIM_HOST_BROKEN_DIR;
+inline const fs::path kCrashingDir = MECHSIM_HOST_CRASHING_DIR;  // plugins that crash the process loading them
+inline const fs::path kHangingDir = MECHSIM_HOST_HANGING_DIR;    // a plugin whose loading never ends
 inline const fs::path kFixturePlugin = kFixtureDir / "libmechsim_host_fixture.so";
 
 // A fresh folder per test, named after it.

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cstdlib>
 
 #include "host_test_support.hpp"
@@ -58,6 +60,34 @@ TEST(PluginLoader, DifferentAbiMajorIsRefusedNamingBothVersions) {
   // The fixture declares ABI (kAbiMajor + 1).3.
   EXPECT_THAT(e, HasSubstr("plugin ABI version " + std::to_string(kAbiMajor + 1) + ".3"));
   EXPECT_THAT(e, HasSubstr("host's ABI version " + std::to_string(kAbiMajor) + "." + std::to_string(kAbiMinor)));
+}
+
+TEST(PluginRegistry, FilesThatCrashOrHangWhileLoadingFailOnlyTheProbe) {
+  // Each file is loaded in a child process first: the host survives and names the file and how it failed.
+  const fs::path dir = scratchDir();
+  const fs::path truncated = dir / "libtruncated.so";
+  fs::copy_file(kFixturePlugin, truncated);
+  fs::resize_file(truncated, fs::file_size(kFixturePlugin) / 2);
+  const PluginRegistry registry({kFixtureDir, kCrashingDir, truncated});
+  ASSERT_EQ(registry.plugins().size(), 1u);
+  EXPECT_EQ(registry.plugins()[0]->name(), "host_fixture");
+  std::map<std::string, std::string> reasons;  // file name -> reason
+  for (const auto& f : registry.failures()) reasons[f.file.filename().string()] = f.reason;
+  ASSERT_EQ(reasons.size(), 4u);
+  EXPECT_THAT(reasons["libmechsim_host_crash_on_load.so"],
+              HasSubstr("crash_on_load.so': loading it crashed the probing process (signal 11, Segmentation fault"));
+  EXPECT_THAT(reasons["libmechsim_host_throwing_entry.so"], HasSubstr("the entry point threw: descriptor not ready"));
+  EXPECT_THAT(reasons["libmechsim_host_plain_function.so"], HasSubstr("loading it crashed the probing process (signal"));
+  // dlopen itself dies of the truncation (SIGBUS where the mapped file ends): the host would have.
+  EXPECT_THAT(reasons["libtruncated.so"], HasSubstr("loading it crashed the probing process (signal"));
+  EXPECT_EQ(registry.pluginForKind("fixture.gain")->name(), "host_fixture");  // the good plugin is usable
+}
+
+TEST(PluginRegistry, AHangingFileIsKilledAfterTheProbeTimeOut) {
+  const PluginRegistry registry({kHangingDir});
+  ASSERT_EQ(registry.failures().size(), 1u);
+  EXPECT_THAT(registry.failures()[0].reason,
+              HasSubstr("libmechsim_host_hanging.so': did not finish loading within 10000 ms"));
 }
 
 TEST(PluginRegistry, RecordsEveryFailureAndKeepsTheGoodPlugins) {
