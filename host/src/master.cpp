@@ -37,7 +37,8 @@ struct RecordBatch {
 
 // What one island's step writes. Only the thread stepping the island touches it (the master's
 // thread reads it after the step), and it starts on its own cache line, so two threads stepping
-// two islands never write to the same line.
+// two islands never write to the same line. `claimed`, which every thread may try, has a line of
+// its own: a thread that finds it taken does not pull the stepping thread's data away.
 struct alignas(64) IslandRun {
   const Island* island = nullptr;
   std::vector<RecordBatch> records;
@@ -46,7 +47,7 @@ struct alignas(64) IslandRun {
   std::vector<std::string> warnings;
   std::exception_ptr failure;
   double seconds = 0.0;  // time per step, averaged
-  std::atomic<bool> claimed{false};
+  alignas(64) std::atomic<bool> claimed{false};
 };
 
 // The run's scratch data: slot values, the row, and the islands' working data.
@@ -107,9 +108,10 @@ class Run {
       const bool parallel = several && (!options_.adaptive || choice.parallel());
       const bool timed = several && choice.timing();
       const auto start = timed ? Clock::now() : Clock::time_point{};
-      // Island costs decide the partition; on one thread they are sampled, as a clock read costs
-      // about 30 ns and a step of small components not much more.
-      timeIslands_ = parallel || (several && k % kSampleSteps == 0);
+      // Island costs decide the partition; on one thread they are measured only in the steps the
+      // choice times (those before a trial of two threads), as a clock read costs about 30 ns and a
+      // step of small components not much more.
+      timeIslands_ = parallel || timed;
       if (parallel) {
         stepInParallel(task);
         ++statistics.parallelSteps;
@@ -148,7 +150,6 @@ class Run {
  private:
   // Islands are handed to threads afresh this often (their costs drift with the plants' work).
   static constexpr int kRepartitionSteps = 64;
-  static constexpr int kSampleSteps = 16;
 
   Component& component(std::size_t i) const { return *d_.instances()[i].component; }
 
@@ -237,7 +238,8 @@ class Run {
   }
 
   void claim(IslandRun& r) const {
-    if (!r.claimed.exchange(true, std::memory_order_acq_rel)) stepIsland(r);
+    if (!r.claimed.load(std::memory_order_relaxed) && !r.claimed.exchange(true, std::memory_order_acq_rel))
+      stepIsland(r);
   }
 
   // Thread `thread`'s islands, then, from the back, those other threads have not begun.

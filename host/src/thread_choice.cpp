@@ -21,11 +21,15 @@ void ThreadChoice::took(double seconds) {
   }
   if (count_ > kSettle) tried_.push_back(seconds);
   if (count_ < kTrial) return;
-  if (mean(tried_) < (1.0 - kMargin) * mean(recent_)) {
+  const double tried = mean(tried_), recent = mean(recent_);
+  if (tried < (1.0 - kMargin) * recent) {
     parallel_ = !parallel_;
     stretch_ = kFirstStretch;
   } else {
-    stretch_ = std::min(2 * stretch_, kLongestStretch);
+    // The trial cost kTrial * (tried - recent); a stretch of `paid` steps makes that kTrialLoss.
+    const double paid = recent > 0.0 ? kTrial * (tried / recent - 1.0) / kTrialLoss : 0.0;
+    stretch_ = std::max(std::min(2 * stretch_, kLongestStretch),
+                        static_cast<int>(std::min(paid, static_cast<double>(kLongestCostlyStretch))));
   }
   trial_ = false;
   count_ = 0;

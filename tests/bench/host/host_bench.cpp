@@ -4,8 +4,10 @@
 //  - TwoThreadSpeedup/W: two independent fixture.busy components of equal cost (W logistic-map
 //    iterations per step: W = 3000 is about 10 us on this machine kind, 30000 about 100 us), run on
 //    1 and on 2 threads in every iteration; reports both times, their ratio (aim >= 1.6 from tens of
-//    microseconds per step up) and the fraction of steps the master ran on 2 threads. W = 30 (0.1 us)
-//    is too small to gain: there the ratio shows that the master does not lose by having 2 threads.
+//    microseconds per step up), the fraction of steps the master ran on 2 threads, and `always2`,
+//    the ratio when every step runs on 2 threads (RunOptions::adaptive = false): the step pool's
+//    speed-up without the master's choice. W = 30 (0.1 us) is too small to gain: there `speedup`
+//    shows that the master does not lose by having 2 threads, and `always2` what it would lose.
 //  - TwoLoopsSpeedup/W: the same with two closed loops (busy "plant" -> feedthrough gain -> plant),
 //    the shape of two control loops side by side, with their exchange in each step.
 #include <benchmark/benchmark.h>
@@ -27,9 +29,10 @@ const PluginRegistry& plugins() {
   return registry;
 }
 
-RunOptions threads(unsigned n) {
+RunOptions threads(unsigned n, bool adaptive = true) {
   RunOptions options;
   options.threads = n;
+  options.adaptive = adaptive;
   return options;
 }
 
@@ -58,15 +61,17 @@ void MasterOverhead(benchmark::State& state) {
 }
 BENCHMARK(MasterOverhead)->Arg(1)->Arg(8)->Arg(64)->Unit(benchmark::kMillisecond);
 
-// Enough steps for about 30 ms on one thread, at least 200.
-int stepsFor(long work) { return static_cast<int>(std::clamp(3000000L / std::max(work, 1L), 200L, 100000L)); }
+// At least 5000 steps, the length of the shipped scenarios (5 s and 10 s at 1 ms): the master's choice
+// of threads costs a few trial steps at the start of a run, as in every real run; fine-grained
+// components get more steps (10^7 iterations per component), so that a run is not only a start.
+int stepsFor(long work) { return static_cast<int>(std::clamp(10000000L / std::max(work, 1L), 5000L, 1000000L)); }
 
 // Wall time of one run; `parallel` gets the fraction of steps on more than one thread.
-double seconds(const Scenario& scenario, unsigned n, double& parallel) {
+double seconds(const Scenario& scenario, unsigned n, double& parallel, bool adaptive = true) {
   Diagram d = Diagram::build(scenario, plugins());
   DiscardSink sink;
   const auto start = std::chrono::steady_clock::now();
-  const RunStatistics s = runDiagram(d, sink, threads(n));
+  const RunStatistics s = runDiagram(d, sink, threads(n, adaptive));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   parallel = static_cast<double>(s.parallelSteps) / static_cast<double>(s.steps);
   return wall;
@@ -74,17 +79,19 @@ double seconds(const Scenario& scenario, unsigned n, double& parallel) {
 
 void compareThreads(benchmark::State& state, const std::string& yaml) {
   const Scenario scenario = parseScenario(yaml, "busy.yaml");
-  double one = 0.0, two = 0.0, parallel = 0.0, fraction = 0.0;
+  double one = 0.0, two = 0.0, fixed = 0.0, parallel = 0.0, fraction = 0.0;
   for (auto _ : state) {
     one += seconds(scenario, 1, fraction);
     two += seconds(scenario, 2, fraction);
     parallel += fraction;
+    fixed += seconds(scenario, 2, fraction, false);
   }
   const double iterations = static_cast<double>(state.iterations());
   state.counters["t1_ms"] = 1e3 * one / iterations;
   state.counters["t2_ms"] = 1e3 * two / iterations;
   state.counters["speedup"] = one / two;
   state.counters["parallel"] = parallel / iterations;
+  state.counters["always2"] = one / fixed;
 }
 
 void TwoThreadSpeedup(benchmark::State& state) {

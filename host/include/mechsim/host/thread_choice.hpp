@@ -7,7 +7,10 @@
 // are not counted) and switches when the trial's steps took less than (1 - kMargin) of the
 // stretch's last ones. A trial that does not switch doubles the next stretch, up to kLongestStretch,
 // so a run that does not gain from a second thread spends about 1.5 % of its first 10 000 steps and
-// under 0.4 % of later ones trying.
+// under 0.4 % of later ones trying. A trial's steps can cost many times the stretch's (a 0.1 us step
+// of small components against a hand-over of microseconds on a VM); the next stretch is then at
+// least long enough that the trial's measured loss is kTrialLoss of its time (up to
+// kLongestCostlyStretch steps), so that trying does not cost more than the choice saves.
 // Plain means: on a loaded machine a worker preempted in the middle of its island stalls the step
 // for a time slice, and that is a real cost of using it.
 #include <cstddef>
@@ -22,6 +25,8 @@ class ThreadChoice {
   static constexpr int kFirstStretch = 64;
   static constexpr int kLongestStretch = 4096;
   static constexpr double kMargin = 0.03;
+  static constexpr double kTrialLoss = 0.005;
+  static constexpr int kLongestCostlyStretch = 1 << 20;
 
   // Starts on one thread, for one trial's length, then tries several.
   ThreadChoice();
