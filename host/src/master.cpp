@@ -108,12 +108,14 @@ class Run {
       const bool parallel = several && (!options_.adaptive || choice.parallel());
       const bool timed = several && choice.timing();
       const auto start = timed ? Clock::now() : Clock::time_point{};
-      // Island costs decide the partition; on one thread they are measured only in the steps the
-      // choice times (those before a trial of two threads), as a clock read costs about 30 ns and a
-      // step of small components not much more.
-      timeIslands_ = parallel || timed;
+      // Island costs decide the partition. A clock read costs 40-70 ns on this VM (kvm-clock), as
+      // much as a step of small components and a tenth of a microsecond per island and row, so
+      // they are measured only in the steps the choice times (on one thread, those before a trial)
+      // and in the kSampledSteps before each new partition.
+      timeIslands_ = timed || (parallel && wasParallel && stepsSincePartition_ >= kRepartitionSteps - kSampledSteps &&
+                               stepsSincePartition_ < kRepartitionSteps);
       if (parallel) {
-        stepInParallel(task);
+        stepInParallel(task, !wasParallel);
         ++statistics.parallelSteps;
       } else {
         if (wasParallel) pool_->rest();
@@ -150,6 +152,7 @@ class Run {
  private:
   // Islands are handed to threads afresh this often (their costs drift with the plants' work).
   static constexpr int kRepartitionSteps = 64;
+  static constexpr int kSampledSteps = 8;
 
   Component& component(std::size_t i) const { return *d_.instances()[i].component; }
 
@@ -251,16 +254,18 @@ class Run {
     }
   }
 
-  void stepInParallel(const std::function<void(unsigned)>& task) {
+  // `first`: the first of a run of parallel steps, partitioned from the costs measured on one thread.
+  void stepInParallel(const std::function<void(unsigned)>& task, bool first) {
     if (!pool_)  // created when first used: a run that never uses it does not start a thread
       pool_ = std::make_unique<StepPool>(
           static_cast<unsigned>(std::min<std::size_t>(options_.threads, islands_.size())));
-    if (partition_.empty() || ++stepsSincePartition_ == kRepartitionSteps) {
+    if (first || stepsSincePartition_ == kRepartitionSteps) {
       std::vector<double> cost;
       for (const auto& r : islands_) cost.push_back(r.seconds);
       partition_ = partitionIslands(cost, pool_->threads(), rowSeconds_);
       stepsSincePartition_ = 0;
     }
+    ++stepsSincePartition_;
     for (auto& r : islands_) r.claimed.store(false, std::memory_order_relaxed);  // published by start()
     pool_->run(task);
   }

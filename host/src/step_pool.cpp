@@ -62,10 +62,12 @@ void StepPool::finish() {
   for (auto& w : workers_) {
     std::uint64_t open = batch_ << 2;
     if (w->ticket.compare_exchange_strong(open, open | kClosed)) continue;  // it never began
-    const auto finished = [&] { return w->done.load(std::memory_order_acquire) == batch_; };
+    const auto finished = [&] { return w->done.load() == batch_; };  // seq_cst after `waiting_`
     if (!spinUntil(finished)) {
       std::unique_lock<std::mutex> lock(mutex_);
+      waiting_ = true;  // seq_cst: the worker reads it after storing `done`
       finished_.wait(lock, finished);
+      waiting_ = false;
     }
   }
 }
@@ -79,7 +81,7 @@ void StepPool::run(const std::function<void(unsigned)>& task) {
 void StepPool::work(unsigned j) {
   Worker& me = *workers_[j - 1];
   std::uint64_t seen = 0;
-  const auto released = [&] { return stopping_.load() || me.ticket.load(std::memory_order_acquire) >> 2 != seen; };
+  const auto released = [&] { return stopping_.load() || me.ticket.load() >> 2 != seen; };  // seq_cst after `sleeping`
   for (;;) {
     if (!spinUntil([&] { return released() || resting_.load(std::memory_order_relaxed); }) || !released()) {
       std::unique_lock<std::mutex> lock(mutex_);
@@ -92,11 +94,11 @@ void StepPool::work(unsigned j) {
     seen = open >> 2;
     if (!me.ticket.compare_exchange_strong(open, open | kJoined)) continue;  // closed: the caller took over
     (*task_)(j);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);  // the caller may be about to wait on finished_
-      me.done.store(seen, std::memory_order_release);
+    me.done.store(seen);  // seq_cst: pairs with the caller's store of `waiting_`
+    if (waiting_.load()) {
+      { std::lock_guard<std::mutex> lock(mutex_); }  // a caller between its check and its wait gets the notify
+      finished_.notify_all();
     }
-    finished_.notify_all();
   }
 }
 

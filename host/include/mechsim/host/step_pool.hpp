@@ -63,6 +63,7 @@ class StepPool {
   const std::function<void(unsigned)>* task_ = nullptr;
   std::uint64_t batch_ = 0;
   std::atomic<bool> stopping_{false}, resting_{true};
+  std::atomic<bool> waiting_{false};  // the caller blocks in finish(): a finishing worker must notify
 };
 
 }  // namespace mechsim::host
