@@ -99,6 +99,7 @@ class Run {
     statistics.steps = static_cast<std::size_t>(steps);
     const std::function<void(unsigned)> task = [this](unsigned thread) { stepShare(thread); };
     ThreadChoice choice;
+    const auto began = Clock::now();  // the choice's clock
     bool wasParallel = false;
     const bool several = options_.threads > 1 && islands_.size() > 1;
     int percent = 0;
@@ -106,14 +107,13 @@ class Run {
       t_ = e.start + static_cast<double>(k) * e.step;  // no accumulated round-off
       next_ = k + 1 == steps ? e.stop : e.start + static_cast<double>(k + 1) * e.step;
       const bool parallel = several && (!options_.adaptive || choice.parallel());
-      const bool timed = several && choice.timing();
-      const auto start = timed ? Clock::now() : Clock::time_point{};
       // Island costs decide the partition. A clock read costs 40-70 ns on this VM (kvm-clock), as
       // much as a step of small components and a tenth of a microsecond per island and row, so
-      // they are measured only in the steps the choice times (on one thread, those before a trial)
-      // and in the kSampledSteps before each new partition.
-      timeIslands_ = timed || (parallel && wasParallel && stepsSincePartition_ >= kRepartitionSteps - kSampledSteps &&
-                               stepsSincePartition_ < kRepartitionSteps);
+      // they are measured only in the kSampledSteps of a run of parallel steps before each new
+      // partition; the first partition of a run uses the costs measured last (none at first: the
+      // threads then share the islands by claiming them).
+      timeIslands_ = parallel && wasParallel && stepsSincePartition_ >= kRepartitionSteps - kSampledSteps &&
+                     stepsSincePartition_ < kRepartitionSteps;
       if (parallel) {
         stepInParallel(task, !wasParallel);
         ++statistics.parallelSteps;
@@ -130,7 +130,7 @@ class Run {
         options_.progress(static_cast<double>(k + 1) / static_cast<double>(steps));
       }
       if (timeIslands_) average(rowSeconds_, since(written));
-      if (several) choice.took(timed ? since(start) : 0.0);
+      if (several) choice.took(choice.timing() ? since(began) : 0.0);
     }
     for (std::size_t i = 0; i < d_.instances().size(); ++i)
       check(i, component(i).terminate(), "terminate", e.stop, warnings);

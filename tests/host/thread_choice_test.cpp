@@ -21,7 +21,7 @@ int parallelSteps(int steps, double serial, double parallel, bool preempted = fa
     double t = p ? parallel : serial;
     if (p && preempted && count % 7 == 0) t *= 100;
     total += t;
-    choice.took(choice.timing() ? t : 0.0);
+    choice.took(choice.timing() ? total : 0.0);
   }
   if (seconds != nullptr) *seconds = total;
   return count;

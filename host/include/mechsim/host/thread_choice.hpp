@@ -11,10 +11,10 @@
 // of small components against a hand-over of microseconds on a VM); the next stretch is then at
 // least long enough that the trial's measured loss is kTrialLoss of its time (up to
 // kLongestCostlyStretch steps), so that trying does not cost more than the choice saves.
-// Plain means: on a loaded machine a worker preempted in the middle of its island stalls the step
-// for a time slice, and that is a real cost of using it.
-#include <cstddef>
-#include <vector>
+// Plain means, of blocks of kCounted steps timed as a whole: the clock is read four times per
+// stretch and trial (a read costs 40-70 ns on this VM, as much as a step of small components), and
+// on a loaded machine a worker preempted in the middle of its island stalls the step for a time
+// slice, which is a real cost of using it.
 
 namespace mechsim::host {
 
@@ -29,24 +29,26 @@ class ThreadChoice {
   static constexpr int kLongestCostlyStretch = 1 << 20;
 
   // Starts on one thread, for one trial's length, then tries several.
-  ThreadChoice();
+  ThreadChoice() = default;
 
   bool parallel() const noexcept { return trial_ ? !parallel_ : parallel_; }
-  // Whether the next step's time counts (a trial, or the end of a stretch): other steps need no
-  // clock reads.
-  bool timing() const noexcept { return trial_ || count_ + static_cast<int>(kCounted) >= stretch_; }
-  // Called after every step, run as parallel() said, with its wall time if timing() said so.
-  void took(double seconds);
+  // Whether took() needs the clock after the next step (a counted block begins or ends there).
+  bool timing() const noexcept { return count_ + 1 == blockStart() || count_ + 1 == length(); }
+  // Called after every step, run as parallel() said, with the clock in seconds if timing() said so.
+  void took(double clock);
 
  private:
-  static constexpr std::size_t kCounted = kTrial - kSettle;
-  static double mean(const std::vector<double>& samples);
+  static constexpr int kCounted = kTrial - kSettle;
+
+  int length() const noexcept { return trial_ ? kTrial : stretch_; }
+  int blockStart() const noexcept { return trial_ ? kSettle : stretch_ - kCounted; }
 
   bool parallel_ = false;
   bool trial_ = false;
   int stretch_ = kTrial;
-  int count_ = 0;
-  std::vector<double> recent_, tried_;  // the stretch's last kCounted steps, the trial's counted ones
+  int count_ = 0;        // steps of the stretch or trial done
+  double start_ = 0.0;   // the clock when its counted block began
+  double recent_ = 0.0;  // mean of the stretch's last kCounted steps
 };
 
 }  // namespace mechsim::host
