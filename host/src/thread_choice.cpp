@@ -12,6 +12,7 @@ void ThreadChoice::took(double clock) {
   count_ = 0;
   if (!trial_) {
     recent_ = mean;
+    stretchEnd_ = clock;
     trial_ = true;
     return;
   }
@@ -20,8 +21,10 @@ void ThreadChoice::took(double clock) {
     parallel_ = !parallel_;
     stretch_ = kFirstStretch;
   } else {
-    // The trial cost kTrial * (mean - recent_); a stretch of `paid` steps makes that kTrialLoss.
-    const double paid = recent_ > 0.0 ? kTrial * (mean / recent_ - 1.0) / kTrialLoss : 0.0;
+    // The whole trial, waking a thread included, cost `lost` more than the stretch's steps would
+    // have; a stretch of `paid` steps makes that kTrialLoss.
+    const double lost = clock - stretchEnd_ - kTrial * recent_;
+    const double paid = recent_ > 0.0 ? lost / (kTrialLoss * recent_) : 0.0;
     stretch_ = std::max(std::min(2 * stretch_, kLongestStretch),
                         static_cast<int>(std::min(paid, static_cast<double>(kLongestCostlyStretch))));
   }

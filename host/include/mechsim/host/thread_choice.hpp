@@ -8,9 +8,10 @@
 // stretch's last ones. A trial that does not switch doubles the next stretch, up to kLongestStretch,
 // so a run that does not gain from a second thread spends about 1.5 % of its first 10 000 steps and
 // under 0.4 % of later ones trying. A trial's steps can cost many times the stretch's (a 0.1 us step
-// of small components against a hand-over of microseconds on a VM); the next stretch is then at
-// least long enough that the trial's measured loss is kTrialLoss of its time (up to
-// kLongestCostlyStretch steps), so that trying does not cost more than the choice saves.
+// of small components against a hand-over of microseconds on a VM, and tens of microseconds to wake
+// a thread in the trial's first steps); the next stretch is then at least long enough that the whole
+// trial's measured loss is kTrialLoss of its time (up to kLongestCostlyStretch steps), so that
+// trying does not cost more than the choice saves.
 // Plain means, of blocks of kCounted steps timed as a whole: the clock is read four times per
 // stretch and trial (a read costs 40-70 ns on this VM, as much as a step of small components), and
 // on a loaded machine a worker preempted in the middle of its island stalls the step for a time
@@ -46,9 +47,10 @@ class ThreadChoice {
   bool parallel_ = false;
   bool trial_ = false;
   int stretch_ = kTrial;
-  int count_ = 0;        // steps of the stretch or trial done
-  double start_ = 0.0;   // the clock when its counted block began
-  double recent_ = 0.0;  // mean of the stretch's last kCounted steps
+  int count_ = 0;            // steps of the stretch or trial done
+  double start_ = 0.0;       // the clock when its counted block began
+  double recent_ = 0.0;      // mean of the stretch's last kCounted steps
+  double stretchEnd_ = 0.0;  // the clock when the stretch ended (the trial began)
 };
 
 }  // namespace mechsim::host
