@@ -10,7 +10,8 @@
 //                equal loops: just under 2). The bound comes from its own run because the clock reads
 //                of component timing would slow t1_s;
 //   of_bound     speedup / bound;
-//   parallel     the fraction of steps the master ran on two threads.
+//   parallel     the fraction of steps the master ran on two threads;
+//   always2      t1_s / the time with every step on two threads (RunOptions::adaptive = false).
 // two_rus6_tracking: two equal loops (aim speedup >= 1.6); two_mechanisms: unequal loops (aim
 // of_bound >= 0.9); rus6_tracking: one loop, where a second thread cannot pay (aim speedup ~ 1).
 #include <benchmark/benchmark.h>
@@ -38,12 +39,13 @@ struct Timed {
   double heaviest;  // seconds of the most expensive island (with timeComponents)
 };
 
-Timed runOnce(const Scenario& scenario, unsigned threads, bool timeComponents) {
+Timed runOnce(const Scenario& scenario, unsigned threads, bool timeComponents, bool adaptive = true) {
   Diagram d = Diagram::build(scenario, plugins());
   DiscardSink sink;
   RunOptions options;
   options.threads = threads;
   options.timeComponents = timeComponents;
+  options.adaptive = adaptive;
   const auto start = std::chrono::steady_clock::now();
   const RunStatistics s = runDiagram(d, sink, options);
   Timed timed{std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
@@ -58,12 +60,13 @@ Timed runOnce(const Scenario& scenario, unsigned threads, bool timeComponents) {
 
 void ScenarioThreads(benchmark::State& state, const std::string& file) {
   const Scenario scenario = loadScenario(std::string(MECHSIM_SCENARIO_DIR) + "/" + file);
-  double one = 0.0, two = 0.0, bound = 0.0, parallel = 0.0;
+  double one = 0.0, two = 0.0, fixed = 0.0, bound = 0.0, parallel = 0.0;
   for (auto _ : state) {
     one += runOnce(scenario, 1, false).wall;
     const Timed b = runOnce(scenario, 2, false);
     two += b.wall;
     parallel += b.parallel;
+    fixed += runOnce(scenario, 2, false, false).wall;
     const Timed c = runOnce(scenario, 1, true);
     bound += c.wall / c.heaviest;
   }
@@ -74,6 +77,7 @@ void ScenarioThreads(benchmark::State& state, const std::string& file) {
   state.counters["bound"] = bound / iterations;
   state.counters["of_bound"] = (one / two) / (bound / iterations);
   state.counters["parallel"] = parallel / iterations;
+  state.counters["always2"] = one / fixed;
 }
 BENCHMARK_CAPTURE(ScenarioThreads, two_rus6_tracking, "two_rus6_tracking.yaml")->Unit(benchmark::kSecond)->Iterations(3);
 BENCHMARK_CAPTURE(ScenarioThreads, two_mechanisms, "two_mechanisms.yaml")->Unit(benchmark::kSecond)->Iterations(3);
