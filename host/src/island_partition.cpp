@@ -21,4 +21,15 @@ std::vector<std::vector<std::size_t>> partitionIslands(const std::vector<double>
   return lists;
 }
 
+double makespan(const std::vector<std::vector<std::size_t>>& lists, const std::vector<double>& cost,
+                double callerWork) {
+  double most = 0.0;
+  for (std::size_t j = 0; j < lists.size(); ++j) {
+    double load = j == 0 ? callerWork : 0.0;
+    for (std::size_t i : lists[j]) load += cost[i];
+    most = std::max(most, load);
+  }
+  return most;
+}
+
 }  // namespace mechsim::host

@@ -153,6 +153,7 @@ class Run {
   // Islands are handed to threads afresh this often (their costs drift with the plants' work).
   static constexpr int kRepartitionSteps = 64;
   static constexpr int kSampledSteps = 8;
+  static constexpr double kMoveMargin = 0.05;
 
   Component& component(std::size_t i) const { return *d_.instances()[i].component; }
 
@@ -262,7 +263,14 @@ class Run {
     if (first || stepsSincePartition_ == kRepartitionSteps) {
       std::vector<double> cost;
       for (const auto& r : islands_) cost.push_back(r.seconds);
-      partition_ = partitionIslands(cost, pool_->threads(), rowSeconds_);
+      auto better = partitionIslands(cost, pool_->threads(), rowSeconds_);
+      // An island moved to another thread finds none of its data in that core's cache (and frees
+      // memory another thread allocated). Two equal rus6 loops, whose measured costs cross and
+      // would swap threads every 64 steps, ran at 1.75x against 1.91x without repartitioning in a
+      // pair of runs on the idle VM. Move only for a clear gain.
+      if (partition_.empty() || makespan(better, cost, rowSeconds_) <
+                                    (1.0 - kMoveMargin) * makespan(partition_, cost, rowSeconds_))
+        partition_ = std::move(better);
       stepsSincePartition_ = 0;
     }
     ++stepsSincePartition_;

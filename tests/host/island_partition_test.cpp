@@ -25,5 +25,12 @@ TEST(IslandPartition, CallerWorkCountsOnThreadZero) {
   EXPECT_EQ(partitionIslands({3, 2}, 2, 1.0), (Lists{{1}, {0}}));
 }
 
+TEST(IslandPartition, MakespanIsTheMostLoadedThread) {
+  // {5, 3} = 8 with the caller's 1 is 9 against {4, 3, 3} = 10.
+  EXPECT_EQ(makespan(Lists{{1, 2}, {3, 0, 4}}, {3, 5, 3, 4, 3}, 1.0), 10.0);
+  EXPECT_EQ(makespan(Lists{{1, 2}, {3, 0, 4}}, {3, 5, 3, 4, 3}, 3.0), 11.0);
+  EXPECT_EQ(makespan(Lists{{}, {}}, {}, 2.0), 2.0);
+}
+
 }  // namespace
 }  // namespace mechsim::host

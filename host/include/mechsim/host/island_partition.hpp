@@ -14,4 +14,9 @@ namespace mechsim::host {
 std::vector<std::vector<std::size_t>> partitionIslands(const std::vector<double>& cost, unsigned threads,
                                                        double callerWork = 0.0);
 
+// The most loaded thread's work per step under `lists` (thread 0 with `callerWork`): what a new
+// partition must improve on to be worth moving islands between threads.
+double makespan(const std::vector<std::vector<std::size_t>>& lists, const std::vector<double>& cost,
+                double callerWork = 0.0);
+
 }  // namespace mechsim::host
