@@ -47,7 +47,8 @@ struct RecordBatch {
 
 // What one island's step writes. Only the thread stepping the island touches it (the master's
 // thread reads it after the step), and it starts on its own cache line, so two threads stepping
-// two islands never write to the same line.
+// two islands never write to the same line. `claimed`, which every thread may try, has a line of
+// its own: a thread that finds it taken does not pull the stepping thread's data away.
 struct alignas(64) IslandRun {
   const Island* island = nullptr;
   std::vector<RecordBatch> records;
@@ -57,7 +58,7 @@ struct alignas(64) IslandRun {
   std::vector<std::string> warnings;
   std::exception_ptr failure;
   double seconds = 0.0;  // time per step, averaged
-  std::atomic<bool> claimed{false};
+  alignas(64) std::atomic<bool> claimed{false};
 };
 
 // The run's scratch data: slot values, the row, and the islands' working data.
@@ -116,6 +117,7 @@ class Run {
     statistics.steps = static_cast<std::size_t>(steps);
     const std::function<void(unsigned)> task = [this](unsigned thread) { stepShare(thread); };
     ThreadChoice choice;
+    const auto began = Clock::now();  // the choice's clock
     bool wasParallel = false;
     const bool several = options_.threads > 1 && islands_.size() > 1;
     int percent = 0;
@@ -123,13 +125,15 @@ class Run {
       t_ = e.start + static_cast<double>(k) * e.step;  // no accumulated round-off
       next_ = k + 1 == steps ? e.stop : e.start + static_cast<double>(k + 1) * e.step;
       const bool parallel = several && (!options_.adaptive || choice.parallel());
-      const bool timed = several && choice.timing();
-      const auto start = timed ? Clock::now() : Clock::time_point{};
-      // Island costs decide the partition; on one thread they are sampled, as a clock read costs
-      // about 30 ns and a step of small components not much more.
-      timeIslands_ = parallel || (several && k % kSampleSteps == 0);
+      // Island costs decide the partition. A clock read costs 40-70 ns on this VM (kvm-clock), as
+      // much as a step of small components and a tenth of a microsecond per island and row, so
+      // they are measured only in the kSampledSteps of a run of parallel steps before each new
+      // partition; the first partition of a run uses the costs measured last (none at first: the
+      // threads then share the islands by claiming them).
+      timeIslands_ = parallel && wasParallel && stepsSincePartition_ >= kRepartitionSteps - kSampledSteps &&
+                     stepsSincePartition_ < kRepartitionSteps;
       if (parallel) {
-        stepInParallel(task);
+        stepInParallel(task, !wasParallel);
         ++statistics.parallelSteps;
       } else {
         if (wasParallel) pool_->rest();
@@ -144,7 +148,7 @@ class Run {
         options_.progress(static_cast<double>(k + 1) / static_cast<double>(steps));
       }
       if (timeIslands_) average(rowSeconds_, since(written));
-      if (several) choice.took(timed ? since(start) : 0.0);
+      if (several) choice.took(choice.timing() ? since(began) : 0.0);
     }
     for (std::size_t i = 0; i < d_.instances().size(); ++i)
       check(i, component(i).terminate(), "terminate", e.stop, warnings);
@@ -166,7 +170,8 @@ class Run {
  private:
   // Islands are handed to threads afresh this often (their costs drift with the plants' work).
   static constexpr int kRepartitionSteps = 64;
-  static constexpr int kSampleSteps = 16;
+  static constexpr int kSampledSteps = 8;
+  static constexpr double kMoveMargin = 0.05;
 
   Component& component(std::size_t i) const { return *d_.instances()[i].component; }
 
@@ -258,7 +263,8 @@ class Run {
   }
 
   void claim(IslandRun& r) const {
-    if (!r.claimed.exchange(true, std::memory_order_acq_rel)) stepIsland(r);
+    if (!r.claimed.load(std::memory_order_relaxed) && !r.claimed.exchange(true, std::memory_order_acq_rel))
+      stepIsland(r);
   }
 
   // Thread `thread`'s islands, then, from the back, those other threads have not begun.
@@ -270,16 +276,25 @@ class Run {
     }
   }
 
-  void stepInParallel(const std::function<void(unsigned)>& task) {
+  // `first`: the first of a run of parallel steps, partitioned from the costs measured on one thread.
+  void stepInParallel(const std::function<void(unsigned)>& task, bool first) {
     if (!pool_)  // created when first used: a run that never uses it does not start a thread
       pool_ = std::make_unique<StepPool>(
           static_cast<unsigned>(std::min<std::size_t>(options_.threads, islands_.size())));
-    if (partition_.empty() || ++stepsSincePartition_ == kRepartitionSteps) {
+    if (first || stepsSincePartition_ == kRepartitionSteps) {
       std::vector<double> cost;
       for (const auto& r : islands_) cost.push_back(r.seconds);
-      partition_ = partitionIslands(cost, pool_->threads(), rowSeconds_);
+      auto better = partitionIslands(cost, pool_->threads(), rowSeconds_);
+      // An island moved to another thread finds none of its data in that core's cache (and frees
+      // memory another thread allocated). Two equal rus6 loops, whose measured costs cross and
+      // would swap threads every 64 steps, ran at 1.75x against 1.91x without repartitioning in a
+      // pair of runs on the idle VM. Move only for a clear gain.
+      if (partition_.empty() || makespan(better, cost, rowSeconds_) <
+                                    (1.0 - kMoveMargin) * makespan(partition_, cost, rowSeconds_))
+        partition_ = std::move(better);
       stepsSincePartition_ = 0;
     }
+    ++stepsSincePartition_;
     for (auto& r : islands_) r.claimed.store(false, std::memory_order_relaxed);  // published by start()
     pool_->run(task);
   }
