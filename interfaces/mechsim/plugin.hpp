@@ -2,8 +2,9 @@
 // The Plugin contract: what a mechsim plugin library exports.
 //
 // Each library exports one symbol, `mechsim_plugin`, a function returning a pointer to a static
-// PluginDescriptor (use MECHSIM_EXPORT_PLUGIN from the SDK, mechsim/sdk/export.hpp). Its first two fields are plain integers at a fixed
-// offset so that a host can read the ABI version of any plugin, old or new, before trusting the rest.
+// PluginDescriptor (use MECHSIM_EXPORT_PLUGIN from the SDK, mechsim/sdk/export.hpp). Its first two
+// fields are plain integers at a fixed offset so that a host can read the ABI version of any
+// plugin, old or new, before trusting the rest.
 #include <cstdint>
 
 #include "mechsim/component.hpp"
