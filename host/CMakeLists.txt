@@ -22,7 +22,7 @@ target_link_libraries(mechsim_host PUBLIC mechsim::host_plugins mechsim_fmi_impo
 # The `mechsim` program.
 add_executable(mechsim
   cli/main.cpp cli/arguments.cpp cli/plugin_options.cpp cli/progress_bar.cpp
-  cli/run_command.cpp cli/list_command.cpp cli/describe_command.cpp cli/plot_command.cpp cli/export_fmu_command.cpp)
+  cli/run_command.cpp cli/warning_log.cpp cli/list_command.cpp cli/describe_command.cpp cli/plot_command.cpp cli/export_fmu_command.cpp)
 target_link_libraries(mechsim PRIVATE mechsim::host mechsim_fmi_export mechsim_warnings)
 # export-fmu copies the generic FMU binaries (fmi/) from the build.
 add_dependencies(mechsim mechsim_fmu3 mechsim_fmu2)

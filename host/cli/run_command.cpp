@@ -1,5 +1,7 @@
+#include <chrono>
 #include <iostream>
 #include <mutex>
+#include <sstream>
 
 #include "arguments.hpp"
 #include "commands.hpp"
@@ -11,6 +13,7 @@
 #include "mechsim/host/solver_summary.hpp"
 #include "plugin_options.hpp"
 #include "progress_bar.hpp"
+#include "warning_log.hpp"
 
 namespace mechsim::cli {
 
@@ -29,6 +32,12 @@ const char* kHelp =
     "                      degrees; c.parameter_set=NAME selects a named parameter set); repeatable\n"
     "  --plugin-path DIR   search DIR for plugins before MECHSIM_PLUGIN_PATH and the build's folder;\n"
     "                      repeatable\n"
+    "  --quiet             print errors only (no progress bar, warnings or summary)\n"
+    "  --verbose           print every occurrence of a warning, and each component's share of the time\n"
+    "\n"
+    "At the end it prints a summary: simulated and wall time, real-time factor, the warnings per\n"
+    "component (each distinct warning is printed once, when it first occurs), the plants' solver\n"
+    "statistics.\n"
     "\n"
     "Exits 1 if the scenario is invalid or a component fails; the CSV then keeps every row before the\n"
     "failure.\n";
@@ -53,11 +62,14 @@ int runCommand(const std::vector<std::string>& argv) {
   const auto threads = args.option("--threads");
   const auto stop = args.option("--stop");
   const auto overrides = args.options("--set");
+  const bool quiet = args.flag("--quiet"), verbose = args.flag("--verbose");
+  if (quiet && verbose) args.fail("--quiet and --verbose exclude each other");
+  const Verbosity verbosity = quiet ? Verbosity::quiet : verbose ? Verbosity::verbose : Verbosity::normal;
   host::RunOptions options;
   if (threads) options.threads = positiveInteger(args, "--threads", *threads);
   const auto path = searchPath(args);
   const std::string file = args.positionals(1, 1, "SCENARIO file")[0];
-  const host::PluginRegistry plugins = loadPlugins(path);
+  const host::PluginRegistry plugins = loadPlugins(path, !quiet);
 
   host::Scenario scenario = host::loadScenario(file);
   if (stop) host::applyStop(scenario, *stop);
@@ -68,17 +80,33 @@ int runCommand(const std::vector<std::string>& argv) {
   if (results.empty()) results = std::filesystem::path(file).stem().string() + ".csv";
   host::refuseOutputOverInputs("output", results, host::inputFiles(scenario, plugins));
   host::CsvWriter csv(results);
-  options.progress = progressBar();
-  options.warning = [](const std::string& w) { std::cerr << "mechsim run: warning: " << w << "\n"; };
+  if (!quiet) options.progress = progressBar();
+  WarningLog warnings(std::cerr, verbosity);
+  options.warning = [&warnings](const host::RunWarning& w) { warnings.add(w); };
+  options.timeComponents = verbose;
   host::RunStatistics statistics;
+  const auto started = std::chrono::steady_clock::now();
   try {
     statistics = host::runDiagram(diagram, csv, options);
   } catch (const std::exception&) {
     if (options.progress) std::cerr << "\n";  // end the progress line
-    std::cerr << "mechsim run: results up to the failure are in " << results.string() << "\n";
+    std::cerr << "mechsim run: results up to the failure are in " << results.string() << " (" << warnings.summary()
+              << ")\n";
     throw;
   }
-  for (const std::string& line : host::solverSummary(diagram)) std::cerr << "mechsim run: " << line << "\n";
+  if (quiet) return 0;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double simulated = scenario.experiment.stop - scenario.experiment.start;
+  std::ostringstream line;
+  line.precision(3);
+  line << "mechsim run: " << simulated << " s simulated in " << wall << " s (" << simulated / wall
+       << "x real time), " << statistics.steps << " steps; " << warnings.summary();
+  std::cerr << line.str() << "\n";
+  for (const std::string& s : host::solverSummary(diagram)) std::cerr << "mechsim run: " << s << "\n";
+  if (verbose)
+    for (std::size_t i = 0; i < statistics.componentSeconds.size(); ++i)
+      std::cerr << "mechsim run: component '" << diagram.instances()[i].name << "': "
+                << statistics.componentSeconds[i] << " s in its calls during the steps\n";
   std::cerr << "mechsim run: " << diagram.instances().size() << " components, " << diagram.recorded().size()
             << " recorded variables, results in " << results.string() << "\n";
   if (options.threads > 1)

@@ -55,7 +55,7 @@ struct alignas(64) IslandRun {
   std::vector<double> slots, values;
   TypedScratch scratch;
   std::vector<double> componentSeconds;  // per island instance, with RunOptions::timeComponents
-  std::vector<std::string> warnings;
+  std::vector<RunWarning> warnings;
   std::exception_ptr failure;
   double seconds = 0.0;  // time per step, averaged
   alignas(64) std::atomic<bool> claimed{false};
@@ -103,7 +103,7 @@ class Run {
     sink_.columns(variables);
     sink_.begin(labels);
 
-    std::vector<std::string> warnings;
+    std::vector<RunWarning> warnings;
     for (std::size_t i = 0; i < d_.instances().size(); ++i)
       check(i, component(i).enterInitialization(e.tolerance, e.start, e.stop), "enterInitialization", e.start, warnings);
     exchange(d_.plan().initialization, e.start, slots_, values_, scratch_, warnings, nullptr);
@@ -177,7 +177,7 @@ class Run {
 
   // Adds warnings to `warnings` and throws on errors. `refs` names the variables of a
   // getReal/setReal; `purpose` says why they were read.
-  void check(std::size_t i, Status s, const char* call, double t, std::vector<std::string>& warnings,
+  void check(std::size_t i, Status s, const char* call, double t, std::vector<RunWarning>& warnings,
              const std::vector<ValueRef>* refs = nullptr, const char* purpose = "") const {
     if (s == Status::ok) return;
     const Instance& in = d_.instances()[i];
@@ -189,14 +189,14 @@ class Run {
     if (std::string(call) == "doStep") os << " (h = " << d_.experiment().step << " s)";
     os << " returned " << toString(s) << ": " << component(i).lastMessage();
     if (s == Status::warning) {
-      warnings.push_back(os.str());
+      warnings.push_back({in.name, call, t, component(i).lastMessage(), os.str()});
       return;
     }
     if (s == Status::discard) os << " (the master does not retry discarded steps)";
     throw HostError(os.str());
   }
 
-  void report(std::vector<std::string>& warnings) const {
+  void report(std::vector<RunWarning>& warnings) const {
     if (options_.warning)
       for (const auto& w : warnings) options_.warning(w);
     warnings.clear();
@@ -210,7 +210,7 @@ class Run {
 
   // Adds each call's time to its component when `timed` is given.
   void exchange(const std::vector<ExchangeAction>& actions, double t, std::vector<double>& slots,
-                std::vector<double>& values, TypedScratch& scratch, std::vector<std::string>& warnings,
+                std::vector<double>& values, TypedScratch& scratch, std::vector<RunWarning>& warnings,
                 IslandRun* timed) const {
     for (const auto& a : actions) {
       Component& c = component(a.instance);

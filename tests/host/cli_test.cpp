@@ -148,22 +148,6 @@ TEST(Cli, WriteFailuresStopTheRunAtTheLastCompleteRow) {
   EXPECT_THAT(full.output, HasSubstr("results file '/dev/full': writing the header failed: No space left on device"));
 }
 
-TEST(Cli, KillNineLeavesNoPartialRow) {
-  // Rows of about 5 kB, each written by one write call: whenever the run is killed, the file holds
-  // whole rows only.
-  const fs::path dir = scratchDir();
-  const fs::path scenario = writeFile(dir / "wide.yaml", wideScenario(100, 1000.0));
-  const fs::path csv = dir / "killed.csv";
-  const CommandResult r = mechsim::test::runCommand(
-      "'" + std::string(MECHSIM_BINARY) + "' run '" + scenario.string() + "' --threads 1 -o '" + csv.string() + "'" +
-      kPlugins + " & pid=$!; sleep 0.5; kill -9 $pid; wait $pid; echo killed");
-  EXPECT_THAT(r.output, HasSubstr("killed"));
-  ASSERT_TRUE(fs::exists(csv));
-  EXPECT_GT(readLines(csv).size(), 10u) << "the run did not get going before the kill";
-  EXPECT_GT(readLines(csv).back().size(), 4096u);
-  expectOnlyCompleteRows(csv);
-}
-
 TEST(Cli, InvalidScenarioExitsWithOneNamingFileAndLine) {
   const fs::path dir = scratchDir();
   const fs::path scenario = writeFile(dir / "bad.yaml",
@@ -222,6 +206,39 @@ TEST(Cli, EveryCommandSurvivesPluginsThatCrashWhileLoading) {
     EXPECT_THAT(r.output, HasSubstr("libmechsim_host_crash_on_load.so': loading it crashed the probing process"))
         << command;
   }
+}
+
+TEST(Cli, RunSummaryCountsWarningsAndQuietAndVerboseDoWhatTheySay) {
+  // The integrator of a unit ramp source (explicit Euler: x(t_n) = h² n (n − 1) / 2) passes 0.31 m in
+  // the step to t = 0.85 s and warns in it and the 3 steps after, with the same message.
+  const fs::path dir = scratchDir();
+  const fs::path scenario = writeFile(dir / "w.yaml",
+                                      "experiment: {stop: 1, step: 0.05}\n"
+                                      "components:\n"
+                                      "  - {name: src, kind: fixture.source, parameters: {slope: 1}}\n"
+                                      "  - {name: i, kind: fixture.integrator, parameters: {warn_above: 0.31}}\n"
+                                      "connections: [src.y0 -> i.u]\n");
+  const std::string run = "run '" + scenario.string() + "' -o '" + (dir / "w.csv").string() + "'" + kPlugins;
+  const auto count = [](const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  const CommandResult normal = runMechsim(run);
+  ASSERT_EQ(normal.exitCode, 0) << normal.output;
+  EXPECT_EQ(count(normal.output, "returned warning: fixture.integrator: doStep: x is above warn_above"), 1u)
+      << normal.output;
+  EXPECT_THAT(normal.output, HasSubstr("(printed once)"));
+  EXPECT_THAT(normal.output, HasSubstr("mechsim run: 1 s simulated in "));
+  EXPECT_THAT(normal.output, HasSubstr("x real time), 20 steps; 4 warnings: i 4 (1 distinct)"));
+  const CommandResult verbose = runMechsim(run + " --verbose");
+  ASSERT_EQ(verbose.exitCode, 0) << verbose.output;
+  EXPECT_EQ(count(verbose.output, "x is above warn_above"), 4u) << verbose.output;
+  EXPECT_THAT(verbose.output, HasSubstr("mechsim run: component 'i': "));
+  const CommandResult quiet = runMechsim(run + " --quiet");
+  ASSERT_EQ(quiet.exitCode, 0) << quiet.output;
+  EXPECT_EQ(quiet.output, "");
+  EXPECT_EQ(runMechsim(run + " --quiet --verbose").exitCode, 2);
 }
 
 TEST(Cli, DescribeShowsVariablesAndPorts) {

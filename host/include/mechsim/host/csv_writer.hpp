@@ -2,7 +2,8 @@
 // Results as CSV: header `time [s],comp.var [unit],...`, one row per communication point with
 // 17 significant digits (doubles round-trip exactly; Int64 and Boolean values are whole numbers, an
 // Enumeration is written as its item's name), each row written by one write(2) call so that a run
-// that fails (or is killed) at t keeps every row before t and no row is torn. A failed write (disk
+// that fails at t keeps every row before t (a kill -9 can still cut a write at a page boundary of
+// the file, host/README.md "Results"). A failed write (disk
 // full, file-size limit, I/O error) throws HostError naming the file and the row's time, with the
 // file cut back to its last complete row.
 #include <sys/types.h>

@@ -20,12 +20,21 @@
 
 namespace mechsim::host {
 
+// A Status::warning of a component call; the run goes on.
+struct RunWarning {
+  std::string component;  // instance name
+  std::string call;       // "doStep", "getReal", ...
+  double time = 0.0;      // the communication point of the call
+  std::string message;    // the component's own message
+  std::string text;       // all of it in one line: component, kind, call, variables, time, message
+};
+
 struct RunOptions {
   unsigned threads = 2;
   // Called with the completed fraction whenever it passes another whole percent.
   std::function<void(double)> progress;
-  // Status::warning messages from components (the run goes on).
-  std::function<void(const std::string&)> warning;
+  // Every Status::warning of a component, in island order at each communication point.
+  std::function<void(const RunWarning&)> warning;
   // false: every step on min(threads, islands) threads, whether that pays or not (tests, benchmarks).
   bool adaptive = true;
   // Measure each component's time (its doStep, getReal and setReal calls) into RunStatistics.
