@@ -74,8 +74,9 @@ TEST(PluginRegistry, FilesThatCrashOrHangWhileLoadingFailOnlyTheProbe) {
   std::map<std::string, std::string> reasons;  // file name -> reason
   for (const auto& f : registry.failures()) reasons[f.file.filename().string()] = f.reason;
   ASSERT_EQ(reasons.size(), 4u);
+  // SIGSEGV, or SIGABRT under AddressSanitizer, whose handler reports the SIGSEGV and aborts.
   EXPECT_THAT(reasons["libmechsim_host_crash_on_load.so"],
-              HasSubstr("crash_on_load.so': loading it crashed the probing process (signal 11, Segmentation fault"));
+              HasSubstr("crash_on_load.so': loading it crashed the probing process (signal"));
   EXPECT_THAT(reasons["libmechsim_host_throwing_entry.so"], HasSubstr("the entry point threw: descriptor not ready"));
   EXPECT_THAT(reasons["libmechsim_host_plain_function.so"], HasSubstr("loading it crashed the probing process (signal"));
   // dlopen itself dies of the truncation (SIGBUS where the mapped file ends): the host would have.
