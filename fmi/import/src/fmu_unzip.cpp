@@ -15,9 +15,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CloseArchive {
-  void operator()(zip_t* z) const noexcept { zip_discard(z); }  // read-only: nothing to write back
-};
 struct CloseEntry {
   void operator()(zip_file_t* f) const noexcept { zip_fclose(f); }
 };
@@ -36,19 +33,26 @@ bool staysInside(const std::string& name) {
 
 }  // namespace
 
-void unzipFmu(const fs::path& fmu, const fs::path& folder) {
-  const std::string self = "FMU '" + fmu.string() + "'";
-  std::error_code ec;
-  if (!fs::is_regular_file(fmu, ec)) throw FmuError(self + ": no such file");
+void CloseZipArchive::operator()(zip_t* archive) const noexcept { zip_discard(archive); }
+
+ZipArchive openFmuArchive(const fs::path& fmu) {
   int code = 0;
-  std::unique_ptr<zip_t, CloseArchive> archive(zip_open(fmu.c_str(), ZIP_RDONLY, &code));
+  ZipArchive archive(zip_open(fmu.c_str(), ZIP_RDONLY, &code));
   if (!archive) {
     zip_error_t error;
     zip_error_init_with_code(&error, code);
     const std::string reason = zip_error_strerror(&error);
     zip_error_fini(&error);
-    throw FmuError(self + ": not a zip archive (libzip: " + reason + "); an FMU is a zip file");
+    throw FmuError("FMU '" + fmu.string() + "': not a zip archive (libzip: " + reason + "); an FMU is a zip file");
   }
+  return archive;
+}
+
+void unzipFmu(const fs::path& fmu, const fs::path& folder) {
+  const std::string self = "FMU '" + fmu.string() + "'";
+  std::error_code ec;
+  if (!fs::is_regular_file(fmu, ec)) throw FmuError(self + ": no such file");
+  const ZipArchive archive = openFmuArchive(fmu);
   bool hasDescription = false;
   const zip_int64_t count = zip_get_num_entries(archive.get(), 0);
   std::vector<char> buffer(1 << 16);

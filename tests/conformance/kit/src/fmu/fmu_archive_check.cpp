@@ -4,20 +4,17 @@
 // x86_64-linux in FMI 3.0 and linux64 in FMI 2.0.
 #include <zip.h>
 
-#include <memory>
 #include <set>
 
 #include "fmu_xml.hpp"
+#include "mechsim/fmi/import/fmu_error.hpp"
+#include "mechsim/fmi/import/fmu_unzip.hpp"
 #include "mechsim/conformance/fmu_checks.hpp"
 #include "text.hpp"
 
 namespace mechsim::conformance {
 
 namespace {
-
-struct CloseArchive {
-  void operator()(zip_t* z) const noexcept { zip_discard(z); }
-};
 
 const char* methodName(zip_uint16_t method) {
   switch (method) {
@@ -39,14 +36,11 @@ bool safeName(const std::string& name) {
 }  // namespace
 
 Finding checkFmuArchive(const std::string& fmu) {
-  int code = 0;
-  std::unique_ptr<zip_t, CloseArchive> archive(zip_open(fmu.c_str(), ZIP_RDONLY, &code));
-  if (!archive) {
-    zip_error_t error;
-    zip_error_init_with_code(&error, code);
-    const std::string reason = zip_error_strerror(&error);
-    zip_error_fini(&error);
-    return failed("not a zip archive (libzip: " + reason + "); an FMU is a zip file");
+  fmi::ZipArchive archive;
+  try {
+    archive = fmi::openFmuArchive(fmu);
+  } catch (const fmi::FmuError& e) {
+    return failed(e.what());
   }
   std::vector<std::string> problems;
   std::set<std::string> names;
