@@ -5,7 +5,7 @@ namespace mechsim::cli {
 void WarningLog::add(const host::RunWarning& w) {
   const std::size_t seen = ++occurrences_[{w.component, w.message}];
   if (verbosity_ == Verbosity::verbose || (verbosity_ == Verbosity::normal && seen == 1))
-    out_ << "mechsim run: warning: " << w.text << (verbosity_ == Verbosity::normal ? " (printed once)" : "") << "\n";
+    out_ << "mechsim run: warning: " << w.text << (verbosity_ == Verbosity::normal ? " (further occurrences are counted, not printed)" : "") << "\n";
 }
 
 std::string WarningLog::summary() const {

@@ -228,7 +228,7 @@ TEST(Cli, RunSummaryCountsWarningsAndQuietAndVerboseDoWhatTheySay) {
   ASSERT_EQ(normal.exitCode, 0) << normal.output;
   EXPECT_EQ(count(normal.output, "returned warning: fixture.integrator: doStep: x is above warn_above"), 1u)
       << normal.output;
-  EXPECT_THAT(normal.output, HasSubstr("(printed once)"));
+  EXPECT_THAT(normal.output, HasSubstr("(further occurrences are counted, not printed)"));
   EXPECT_THAT(normal.output, HasSubstr("mechsim run: 1 s simulated in "));
   EXPECT_THAT(normal.output, HasSubstr("x real time), 20 steps; 4 warnings: i 4 (1 distinct)"));
   const CommandResult verbose = runMechsim(run + " --verbose");
