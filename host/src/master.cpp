@@ -33,31 +33,37 @@ const char* setCall(VariableType type) {
 
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// Exponential moving average over about eight steps: follows a plant whose cost drifts, ignores one
-// preempted step.
+// Exponential moving average over about eight batches: follows a plant whose cost drifts, ignores
+// one preempted batch.
 void average(double& mean, double sample) { mean = mean == 0.0 ? sample : mean + 0.125 * (sample - mean); }
 
+// The recorded variables of one instance and type, read with one call; `offset` is where their
+// values start in a recorded step of the island's history.
 struct RecordBatch {
   std::size_t instance;
   VariableType type;
   std::vector<ValueRef> refs;
   std::vector<std::size_t> columns;
-  std::vector<double> values;
+  std::size_t offset = 0;
 };
 
-// What one island's step writes. Only the thread stepping the island touches it (the master's
-// thread reads it after the step), and it starts on its own cache line, so two threads stepping
-// two islands never write to the same line. `claimed`, which every thread may try, has a line of
-// its own: a thread that finds it taken does not pull the stepping thread's data away.
+// What one island's batch of steps writes. Only the thread stepping the island touches it (the
+// master's thread reads it after the batch), and it starts on its own cache line, so two threads
+// stepping two islands never write to the same line. `claimed`, which every thread may try, has a
+// line of its own: a thread that finds it taken does not pull the stepping thread's data away.
 struct alignas(64) IslandRun {
   const Island* island = nullptr;
   std::vector<RecordBatch> records;
+  std::size_t recordedValues = 0;  // per step, over all of `records`
+  std::vector<double> history;     // recorded values, step after step of the batch
   std::vector<double> slots, values;
   TypedScratch scratch;
   std::vector<double> componentSeconds;  // per island instance, with RunOptions::timeComponents
   std::vector<RunWarning> warnings;
+  std::vector<std::size_t> warningsAfter;  // warnings.size() after each step of the batch
   std::exception_ptr failure;
-  double seconds = 0.0;  // time per step, averaged
+  std::size_t done = 0;  // steps of the batch completed; a failure happened in the next one
+  double seconds = 0.0;  // time per step, averaged over batches
   alignas(64) std::atomic<bool> claimed{false};
 };
 
@@ -84,16 +90,23 @@ class Run {
       const VariableType type = findVariable(component(v.instance).info(), v.ref)->type;
       auto b = std::find_if(records.begin(), records.end(),
                             [&](const RecordBatch& r) { return r.instance == v.instance && r.type == type; });
-      if (b == records.end()) b = records.insert(records.end(), {v.instance, type, {}, {}, {}});
+      if (b == records.end()) b = records.insert(records.end(), {v.instance, type, {}, {}, 0});
       b->refs.push_back(v.ref);
       b->columns.push_back(k);
-      b->values.resize(b->refs.size());
+    }
+    for (auto& r : islands_) {
+      for (auto& b : r.records) {
+        b.offset = r.recordedValues;
+        r.recordedValues += b.refs.size();
+      }
+      // A batch's history stays within about 8 MiB of recorded values whatever the row's width.
+      longestBatch_ = std::min(longestBatch_, std::max<std::size_t>(1, (std::size_t{1} << 20) / std::max<std::size_t>(1, r.recordedValues)));
     }
   }
 
   RunStatistics execute() {
     const Experiment& e = d_.experiment();
-    const auto steps = static_cast<long long>(std::llround((e.stop - e.start) / e.step));
+    steps_ = static_cast<long long>(std::llround((e.stop - e.start) / e.step));
     std::vector<std::string> labels;
     std::vector<const VariableInfo*> variables;
     for (const auto& r : d_.recorded()) {
@@ -108,47 +121,43 @@ class Run {
       check(i, component(i).enterInitialization(e.tolerance, e.start, e.stop), "enterInitialization", e.start, warnings);
     exchange(d_.plan().initialization, e.start, slots_, values_, scratch_, warnings, nullptr);
     report(warnings);
-    for (auto& r : islands_)
-      for (auto& b : r.records) read(b, e.start, r);
-    collect();
-    sink_.row(e.start, row_);
+    for (auto& r : islands_) {
+      r.history.resize(r.recordedValues);
+      try {
+        record(r, 0, e.start);
+      } catch (...) {
+        r.failure = std::current_exception();
+      }
+      r.warningsAfter.assign(1, r.warnings.size());
+    }
+    emit(0, 1);
 
     RunStatistics statistics;
-    statistics.steps = static_cast<std::size_t>(steps);
+    statistics.steps = static_cast<std::size_t>(steps_);
     const std::function<void(unsigned)> task = [this](unsigned thread) { stepShare(thread); };
     ThreadChoice choice;
     const auto began = Clock::now();  // the choice's clock
     bool wasParallel = false;
     const bool several = options_.threads > 1 && islands_.size() > 1;
-    int percent = 0;
-    for (long long k = 0; k < steps; ++k) {
-      t_ = e.start + static_cast<double>(k) * e.step;  // no accumulated round-off
-      next_ = k + 1 == steps ? e.stop : e.start + static_cast<double>(k + 1) * e.step;
+    for (long long k = 0; k < steps_;) {
+      first_ = k;
       const bool parallel = several && (!options_.adaptive || choice.parallel());
-      // Island costs decide the partition. A clock read costs 40-70 ns on this VM (kvm-clock), as
-      // much as a step of small components and a tenth of a microsecond per island and row, so
-      // they are measured only in the kSampledSteps of a run of parallel steps before each new
-      // partition; the first partition of a run uses the costs measured last (none at first: the
-      // threads then share the islands by claiming them).
-      timeIslands_ = parallel && wasParallel && stepsSincePartition_ >= kRepartitionSteps - kSampledSteps &&
-                     stepsSincePartition_ < kRepartitionSteps;
+      batch_ = static_cast<std::size_t>(
+          std::min<long long>(batchLength(parallel ? kBatchSeconds : kSerialBatchSeconds), steps_ - k));
+      for (auto& r : islands_) r.history.resize(batch_ * r.recordedValues);
       if (parallel) {
         stepInParallel(task, !wasParallel);
-        ++statistics.parallelSteps;
+        statistics.parallelSteps += batch_;
       } else {
         if (wasParallel) pool_->rest();
         for (auto& r : islands_) stepIsland(r);
       }
       wasParallel = parallel;
-      collect();
-      const auto written = timeIslands_ ? Clock::now() : Clock::time_point{};
-      sink_.row(next_, row_);
-      if (options_.progress && static_cast<int>(100 * (k + 1) / steps) != percent) {
-        percent = static_cast<int>(100 * (k + 1) / steps);
-        options_.progress(static_cast<double>(k + 1) / static_cast<double>(steps));
-      }
-      if (timeIslands_) average(rowSeconds_, since(written));
-      if (several) choice.took(choice.timing() ? since(began) : 0.0);
+      const auto written = Clock::now();
+      emit(k + 1, batch_);
+      average(rowSeconds_, since(written) / static_cast<double>(batch_));
+      k += static_cast<long long>(batch_);
+      if (several) choice.took(since(began), static_cast<long long>(batch_));
     }
     for (std::size_t i = 0; i < d_.instances().size(); ++i)
       check(i, component(i).terminate(), "terminate", e.stop, warnings);
@@ -168,12 +177,32 @@ class Run {
   }
 
  private:
-  // Islands are handed to threads afresh this often (their costs drift with the plants' work).
-  static constexpr int kRepartitionSteps = 64;
-  static constexpr int kSampledSteps = 8;
+  // A parallel batch is about this much work of all islands together: enough that handing it to
+  // another thread (about 1 us between spinning threads on this VM, tens of microseconds to wake
+  // one) and the step-to-step variation of a plant's cost (an IDA error-test failure, a Jacobian)
+  // are small against it. Two unequal plant loops (two_mechanisms.yaml) reached 0.85 of their
+  // load-balance bound with every batch on two threads at 1 ms, 0.95 at 4 ms. On one thread a
+  // batch hands nothing over; it is short so that the master's trials of one thread are short.
+  static constexpr double kBatchSeconds = 4e-3;
+  static constexpr double kSerialBatchSeconds = 0.5e-3;
   static constexpr double kMoveMargin = 0.05;
 
   Component& component(std::size_t i) const { return *d_.instances()[i].component; }
+
+  // t_k = start + k h without accumulated round-off; the last point is the stop time itself.
+  double timeAt(long long k) const {
+    const Experiment& e = d_.experiment();
+    return k == steps_ && k > 0 ? e.stop : e.start + static_cast<double>(k) * e.step;
+  }
+
+  // Steps in the next batch: one at first (it measures the islands), then about `seconds` of work.
+  std::size_t batchLength(double seconds) const {
+    double perStep = 0.0;
+    for (const auto& r : islands_) perStep += r.seconds;
+    if (perStep <= 0.0) return 1;
+    return static_cast<std::size_t>(std::clamp(std::ceil(seconds / perStep), 1.0,
+                                               static_cast<double>(longestBatch_)));
+  }
 
   // Adds warnings to `warnings` and throws on errors. `refs` names the variables of a
   // getReal/setReal; `purpose` says why they were read.
@@ -236,30 +265,44 @@ class Run {
     }
   }
 
-  void read(RecordBatch& b, double t, IslandRun& r) const {
-    const auto start = options_.timeComponents ? Clock::now() : Clock::time_point{};
-    check(b.instance, readNumbers(component(b.instance), b.type, b.refs, b.values.data(), r.scratch), getCall(b.type),
-          t, r.warnings, &b.refs, " for recording");
-    if (options_.timeComponents) r.componentSeconds[local_[b.instance]] += since(start);
+  // The island's recorded values at time t into step j of its history.
+  void record(IslandRun& r, std::size_t j, double t) const {
+    for (auto& b : r.records) {
+      const auto start = options_.timeComponents ? Clock::now() : Clock::time_point{};
+      check(b.instance,
+            readNumbers(component(b.instance), b.type, b.refs, &r.history[j * r.recordedValues + b.offset], r.scratch),
+            getCall(b.type), t, r.warnings, &b.refs, " for recording");
+      if (options_.timeComponents) r.componentSeconds[local_[b.instance]] += since(start);
+    }
   }
 
-  // One island's step, exchange and recorded values, on whichever thread claimed it.
+  // The island's batch: for each step its doSteps, exchange and recorded values, on whichever
+  // thread claimed it; it stops at its first failure.
   void stepIsland(IslandRun& r) const {
-    const auto start = timeIslands_ ? Clock::now() : Clock::time_point{};
+    const auto start = Clock::now();
     const bool timed = options_.timeComponents;
+    const double h = d_.experiment().step;
+    r.done = 0;
+    r.warningsAfter.clear();
     try {
-      for (std::size_t i : r.island->instances) {
-        const auto called = timed ? Clock::now() : Clock::time_point{};
-        const Status s = component(i).doStep(t_, d_.experiment().step);
-        if (timed) r.componentSeconds[local_[i]] += since(called);
-        check(i, s, "doStep", t_, r.warnings);
+      for (; r.done < batch_; ++r.done) {
+        const long long k = first_ + static_cast<long long>(r.done);
+        const double t = timeAt(k), next = timeAt(k + 1);
+        for (std::size_t i : r.island->instances) {
+          const auto called = timed ? Clock::now() : Clock::time_point{};
+          const Status s = component(i).doStep(t, h);
+          if (timed) r.componentSeconds[local_[i]] += since(called);
+          check(i, s, "doStep", t, r.warnings);
+        }
+        exchange(r.island->step, next, r.slots, r.values, r.scratch, r.warnings, timed ? &r : nullptr);
+        record(r, r.done, next);
+        r.warningsAfter.push_back(r.warnings.size());
       }
-      exchange(r.island->step, next_, r.slots, r.values, r.scratch, r.warnings, timed ? &r : nullptr);
-      for (auto& b : r.records) read(b, next_, r);
     } catch (...) {
       r.failure = std::current_exception();
+      r.warningsAfter.push_back(r.warnings.size());
     }
-    if (timeIslands_) average(r.seconds, since(start));
+    if (r.done > 0) average(r.seconds, since(start) / static_cast<double>(r.done));
   }
 
   void claim(IslandRun& r) const {
@@ -276,38 +319,45 @@ class Run {
     }
   }
 
-  // `first`: the first of a run of parallel steps, partitioned from the costs measured on one thread.
+  // `first`: the first of a run of parallel batches, partitioned from the costs measured on one
+  // thread.
   void stepInParallel(const std::function<void(unsigned)>& task, bool first) {
     if (!pool_)  // created when first used: a run that never uses it does not start a thread
       pool_ = std::make_unique<StepPool>(
           static_cast<unsigned>(std::min<std::size_t>(options_.threads, islands_.size())));
-    if (first || stepsSincePartition_ == kRepartitionSteps) {
-      std::vector<double> cost;
-      for (const auto& r : islands_) cost.push_back(r.seconds);
-      auto better = partitionIslands(cost, pool_->threads(), rowSeconds_);
-      // An island moved to another thread finds none of its data in that core's cache (and frees
-      // memory another thread allocated). Two equal rus6 loops, whose measured costs cross and
-      // would swap threads every 64 steps, ran at 1.75x against 1.91x without repartitioning in a
-      // pair of runs on the idle VM. Move only for a clear gain.
-      if (partition_.empty() || makespan(better, cost, rowSeconds_) <
-                                    (1.0 - kMoveMargin) * makespan(partition_, cost, rowSeconds_))
-        partition_ = std::move(better);
-      stepsSincePartition_ = 0;
-    }
-    ++stepsSincePartition_;
+    std::vector<double> cost;
+    for (const auto& r : islands_) cost.push_back(r.seconds);
+    auto better = partitionIslands(cost, pool_->threads(), rowSeconds_);
+    // An island moved to another thread finds none of its data in that core's cache (and frees
+    // memory another thread allocated). Two equal rus6 loops, whose measured costs cross and would
+    // swap threads at every partition, ran at 1.75x against 1.91x without repartitioning in a pair
+    // of runs on the idle VM. Move only for a clear gain.
+    if (first || partition_.empty() ||
+        makespan(better, cost, rowSeconds_) < (1.0 - kMoveMargin) * makespan(partition_, cost, rowSeconds_))
+      partition_ = std::move(better);
     for (auto& r : islands_) r.claimed.store(false, std::memory_order_relaxed);  // published by start()
     pool_->run(task);
   }
 
-  // Reports warnings and the first failure in island order, then fills the row.
-  void collect() {
-    for (auto& r : islands_) {
-      report(r.warnings);
-      if (r.failure) std::rethrow_exception(std::exchange(r.failure, nullptr));
+  // The rows of the `count` communication points from `first` on, from the islands' histories: at
+  // each point, each island's warnings and then its failure, in island order, before the row.
+  void emit(long long first, std::size_t count) {
+    for (std::size_t j = 0; j < count; ++j) {
+      for (auto& r : islands_) {
+        for (std::size_t w = j == 0 ? 0 : r.warningsAfter[j - 1]; w < r.warningsAfter[j]; ++w)
+          if (options_.warning) options_.warning(r.warnings[w]);
+        if (r.failure && r.done == j) std::rethrow_exception(std::exchange(r.failure, nullptr));
+      }
+      for (const auto& r : islands_)
+        for (const auto& b : r.records)
+          for (std::size_t v = 0; v < b.refs.size(); ++v)
+            row_[b.columns[v]] = r.history[j * r.recordedValues + b.offset + v];
+      const long long point = first + static_cast<long long>(j);
+      sink_.row(timeAt(point), row_);
+      if (point > 0 && options_.progress && 100 * point / steps_ != 100 * (point - 1) / steps_)
+        options_.progress(static_cast<double>(point) / static_cast<double>(steps_));
     }
-    for (const auto& r : islands_)
-      for (const auto& b : r.records)
-        for (std::size_t k = 0; k < b.refs.size(); ++k) row_[b.columns[k]] = b.values[k];
+    for (auto& r : islands_) r.warnings.clear();
   }
 
   Diagram& d_;
@@ -319,10 +369,11 @@ class Run {
   std::vector<IslandRun> islands_;
   std::unique_ptr<StepPool> pool_;
   std::vector<std::vector<std::size_t>> partition_;
-  int stepsSincePartition_ = 0;
+  std::size_t longestBatch_ = 4096;
   double rowSeconds_ = 0.0;  // time per row on the master's thread, averaged
-  double t_ = 0.0, next_ = 0.0;
-  bool timeIslands_ = false;  // this step measures its islands' costs
+  long long steps_ = 0;      // of the run
+  long long first_ = 0;      // the batch's first step
+  std::size_t batch_ = 0;    // steps in the batch
 };
 
 }  // namespace

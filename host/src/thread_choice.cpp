@@ -1,30 +1,40 @@
 #include "mechsim/host/thread_choice.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace mechsim::host {
 
-void ThreadChoice::took(double clock) {
+void ThreadChoice::took(double clock, long long steps) {
   ++count_;
-  if (count_ == blockStart()) start_ = clock;
+  all_ += steps;
+  if (count_ == blockStart()) {
+    start_ = clock;
+    counted_ = 0;
+    return;
+  }
+  if (count_ > blockStart()) counted_ += steps;
   if (count_ < length()) return;
-  const double mean = (clock - start_) / kCounted;
+  const double perStep = (clock - start_) / static_cast<double>(std::max(counted_, 1LL));
+  const auto trialSteps = static_cast<double>(std::exchange(all_, 0));
   count_ = 0;
   if (!trial_) {
-    recent_ = mean;
+    recent_ = perStep;
+    stretchBatch_ = static_cast<double>(counted_) / kCounted;
     stretchEnd_ = clock;
     trial_ = true;
     return;
   }
   trial_ = false;
-  if (mean < (1.0 - kMargin) * recent_) {
+  if (perStep < (1.0 - kMargin) * recent_) {
     parallel_ = !parallel_;
     stretch_ = kFirstStretch;
   } else {
-    // The whole trial, waking a thread included, cost `lost` more than the stretch's steps would
-    // have; a stretch of `paid` steps makes that kTrialLoss.
-    const double lost = clock - stretchEnd_ - kTrial * recent_;
-    const double paid = recent_ > 0.0 ? lost / (kTrialLoss * recent_) : 0.0;
+    // The whole trial, waking a thread included, cost `lost` more than its steps would have in the
+    // stretch's mode; a stretch of `paid` steps (in batches as long as the last stretch's) makes
+    // that kTrialLoss.
+    const double lost = clock - stretchEnd_ - trialSteps * recent_;
+    const double paid = recent_ > 0.0 ? lost / (kTrialLoss * recent_) / std::max(stretchBatch_, 1.0) : 0.0;
     stretch_ = std::max(std::min(2 * stretch_, kLongestStretch),
                         static_cast<int>(std::min(paid, static_cast<double>(kLongestCostlyStretch))));
   }

@@ -203,6 +203,46 @@ TEST(Master, SimultaneousFailuresReportTheFirstIsland) {
   }
 }
 
+// Islands run ahead of each other within a batch of steps, yet warnings are reported as on one
+// thread: by time, then in island order, up to the failing step of a third island and not after.
+TEST(Master, WarningsAndFailuresKeepTheirOrderWhenIslandsRunAhead) {
+  const std::string yaml =
+      "experiment: {stop: 2, step: 0.1}\n"
+      "components:\n"
+      "  - {name: s1, kind: fixture.source, parameters: {slope: 1}}\n"
+      "  - {name: i, kind: fixture.integrator, parameters: {warn_above: 0.2}}\n"
+      "  - {name: s2, kind: fixture.source, parameters: {slope: 1}}\n"
+      "  - {name: j, kind: fixture.integrator, parameters: {warn_above: 0.05}}\n"
+      "  - {name: f, kind: fixture.fail_at, parameters: {fail_time: 0.8}}\n"
+      "connections: [s1.y0 -> i.u, s2.y0 -> j.u]\n";
+  using Reported = std::vector<std::pair<std::string, double>>;
+  const auto reported = [&](unsigned threads, std::size_t& rows) {
+    Diagram d = Diagram::build(parseScenario(yaml, "ahead.yaml"), fixturePlugins());
+    MemorySink sink;
+    Reported warnings;
+    RunOptions options = onThreads(threads);
+    options.warning = [&](const RunWarning& w) { warnings.emplace_back(w.component, w.time); };
+    EXPECT_THROW(runDiagram(d, sink, options), HostError);
+    rows = sink.rows.size();
+    return warnings;
+  };
+  std::size_t rows = 0;
+  const Reported one = reported(1, rows);
+  EXPECT_EQ(rows, 9u);  // t = 0, 0.1, ..., 0.8: the step from 0.8 failed
+  ASSERT_FALSE(one.empty());
+  for (std::size_t k = 1; k < one.size(); ++k) {
+    EXPECT_LE(one[k - 1].second, one[k].second) << k;
+    if (one[k - 1].second == one[k].second) {
+      EXPECT_EQ(one[k - 1].first, "i") << k;  // i's island first
+    }
+  }
+  EXPECT_LE(one.back().second, 0.8 + 1e-12);  // none from the steps after the failure
+  for (unsigned threads : {2u, 3u}) {
+    EXPECT_EQ(reported(threads, rows), one) << threads << " threads";
+    EXPECT_EQ(rows, 9u) << threads << " threads";
+  }
+}
+
 TEST(Master, ZeroThreadsIsRefused) {
   Diagram d = Diagram::build(parseScenario(kFailing, "fail.yaml"), fixturePlugins());
   MemorySink sink;

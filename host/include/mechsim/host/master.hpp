@@ -6,10 +6,13 @@
 //   1. every component of the island doStep(t, h), inputs held;
 //   2. the island's part of the exchange at t + h in plan order (feedforward chains see no delay);
 //   3. its recorded values at t + h (after the exchange, so feedthrough outputs are current);
-// then the row at t + h. Islands share nothing, so whole islands are spread over the StepPool's
-// threads; ThreadChoice decides per step from measured step times whether more than one thread
-// pays. Results do not depend on the number of threads or on that choice: each island runs in a
-// fixed order on one thread at a time, and warnings and failures are reported in island order.
+// then the row at t + h. Islands share nothing, so an island may run ahead of the others: the master
+// hands each thread of its StepPool whole islands for a batch of steps (a few milliseconds of work),
+// keeps their recorded values, and then writes the batch's rows, reporting at each communication
+// point every island's warnings and then its failure in island order. ThreadChoice decides per batch
+// from measured times whether more than one thread pays. Results do not depend on the number of
+// threads or on that choice: each island runs in a fixed order on one thread at a time, and what
+// is reported does not depend on how far the other islands got.
 #include <cstddef>
 #include <functional>
 #include <string>
