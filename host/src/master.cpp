@@ -33,9 +33,12 @@ const char* setCall(VariableType type) {
 
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// Exponential moving average over about eight batches: follows a plant whose cost drifts, ignores
-// one preempted batch.
-void average(double& mean, double sample) { mean = mean == 0.0 ? sample : mean + 0.125 * (sample - mean); }
+// Exponential moving average over about eight steps, `sample` being the mean of `steps` of them:
+// follows a plant whose cost drifts (an IDA run costs several times more per step in its first
+// steps than later), ignores one preempted step.
+void average(double& mean, double sample, std::size_t steps) {
+  mean = mean == 0.0 ? sample : mean + (1.0 - std::pow(0.875, static_cast<double>(steps))) * (sample - mean);
+}
 
 // The recorded variables of one instance and type, read with one call; `offset` is where their
 // values start in a recorded step of the island's history.
@@ -63,7 +66,7 @@ struct alignas(64) IslandRun {
   std::vector<std::size_t> warningsAfter;  // warnings.size() after each step of the batch
   std::exception_ptr failure;
   std::size_t done = 0;  // steps of the batch completed; a failure happened in the next one
-  double seconds = 0.0;  // time per step, averaged over batches
+  double seconds = 0.0;  // time per step, averaged
   alignas(64) std::atomic<bool> claimed{false};
 };
 
@@ -155,7 +158,7 @@ class Run {
       wasParallel = parallel;
       const auto written = Clock::now();
       emit(k + 1, batch_);
-      average(rowSeconds_, since(written) / static_cast<double>(batch_));
+      average(rowSeconds_, since(written) / static_cast<double>(batch_), batch_);
       k += static_cast<long long>(batch_);
       if (several) choice.took(since(began), static_cast<long long>(batch_));
     }
@@ -302,7 +305,7 @@ class Run {
       r.failure = std::current_exception();
       r.warningsAfter.push_back(r.warnings.size());
     }
-    if (r.done > 0) average(r.seconds, since(start) / static_cast<double>(r.done));
+    if (r.done > 0) average(r.seconds, since(start) / static_cast<double>(r.done), r.done);
   }
 
   void claim(IslandRun& r) const {

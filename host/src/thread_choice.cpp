@@ -8,19 +8,29 @@ namespace mechsim::host {
 void ThreadChoice::took(double clock, long long steps) {
   ++count_;
   all_ += steps;
+  const double seconds = clock - last_;
+  last_ = clock;
   if (count_ == blockStart()) {
     start_ = clock;
     counted_ = 0;
+    slowest_ = {0.0, 0};
     return;
   }
-  if (count_ > blockStart()) counted_ += steps;
+  if (count_ > blockStart()) {
+    counted_ += steps;
+    if (seconds > slowest_.first) slowest_ = {seconds, steps};
+  }
   if (count_ < length()) return;
   const double perStep = (clock - start_) / static_cast<double>(std::max(counted_, 1LL));
   const auto trialSteps = static_cast<double>(std::exchange(all_, 0));
   count_ = 0;
   if (!trial_) {
-    recent_ = perStep;
-    stretchBatch_ = static_cast<double>(counted_) / kCounted;
+    // Without its slowest batch: one stall, a vCPU taken away for a few milliseconds, must not
+    // make the mode that pays look worse than the trial; stalls that recur still count.
+    recent_ = counted_ > slowest_.second
+                  ? (clock - start_ - slowest_.first) / static_cast<double>(counted_ - slowest_.second)
+                  : perStep;
+    stretchBatch_ = static_cast<double>(counted_) / (length() - blockStart());
     stretchEnd_ = clock;
     trial_ = true;
     return;

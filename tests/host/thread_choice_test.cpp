@@ -10,10 +10,11 @@ namespace {
 
 // Runs batches until `steps` steps have run: `serialBatch` steps of `serial` seconds each on one
 // thread, `parallelBatch` steps of `parallel` seconds on several (every 7th parallel batch 100 times
-// longer when `preempted`); returns how many steps ran on several threads, and the total time in
-// `seconds` if given.
+// longer when `preempted`, and the `stallAt`th one if given); returns how many steps ran on several
+// threads, and the total time in `seconds` if given.
 long long parallelSteps(long long steps, double serial, double parallel, bool preempted = false,
-                        double* seconds = nullptr, long long serialBatch = 1, long long parallelBatch = 1) {
+                        double* seconds = nullptr, long long serialBatch = 1, long long parallelBatch = 1,
+                        long long stallAt = -1) {
   ThreadChoice choice;
   long long count = 0, batches = 0;
   double total = 0.0;
@@ -21,7 +22,7 @@ long long parallelSteps(long long steps, double serial, double parallel, bool pr
     const bool p = choice.parallel();
     const long long n = p ? parallelBatch : serialBatch;
     double t = static_cast<double>(n) * (p ? parallel : serial);
-    if (p && preempted && ++batches % 7 == 0) t *= 100;
+    if (p && ((++batches % 7 == 0 && preempted) || batches == stallAt)) t *= 100;
     count += p ? n : 0;
     total += t;
     k += n;
@@ -36,12 +37,20 @@ TEST(ThreadChoice, MovesToSeveralThreadsWhenTheyPay) {
   const long long steps = 10000;
   EXPECT_GT(parallelSteps(steps, 10e-6, 6e-6), steps * 98 / 100);
   // Every 7th batch 100 times longer: 6 us on average becomes 91 us, worse than one thread. The
-  // first trial has no stalled batch and switches; the stretch of kFirstStretch batches has some,
-  // so the next trial switches back, and the one after that loses by so much that the stretches
-  // that follow are longer than the run.
+  // first trial has no stalled batch and switches; the stretch of kFirstStretch batches has more
+  // than one, so the next trial switches back, and the one after that loses by so much that the
+  // stretches that follow are longer than the run.
   const long long preempted = parallelSteps(steps, 10e-6, 6e-6, true);
   EXPECT_GE(preempted, ThreadChoice::kTrial);
   EXPECT_LE(preempted, 2 * ThreadChoice::kTrial + ThreadChoice::kFirstStretch);
+}
+
+TEST(ThreadChoice, OneStallDoesNotSendTheRunBackToOneThread) {
+  // The 30th parallel batch, among the last kStretchCounted of the first stretch, 100 times longer:
+  // with it the stretch's mean is 43 us, worse than one thread's 10 us; without its slowest batch 6.
+  // It costs no steps on one thread beyond the trials (a switch would cost kFirstStretch batches).
+  const long long steps = 10000;
+  EXPECT_GE(parallelSteps(steps, 10e-6, 6e-6, false, nullptr, 1, 1, 30), parallelSteps(steps, 10e-6, 6e-6) - 1);
 }
 
 TEST(ThreadChoice, StaysOnOneThreadWhenSeveralDoNotPay) {
