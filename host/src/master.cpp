@@ -144,7 +144,8 @@ class Run {
     const bool several = options_.threads > 1 && islands_.size() > 1;
     for (long long k = 0; k < steps_;) {
       first_ = k;
-      const bool parallel = several && (!options_.adaptive || choice.parallel());
+      const bool choosing = several && options_.adaptive && k >= kWarmUpSteps;
+      const bool parallel = several && (options_.adaptive ? choosing && choice.parallel() : true);
       batch_ = static_cast<std::size_t>(
           std::min<long long>(batchLength(parallel ? kBatchSeconds : kSerialBatchSeconds), steps_ - k));
       for (auto& r : islands_) r.history.resize(batch_ * r.recordedValues);
@@ -160,7 +161,7 @@ class Run {
       emit(k + 1, batch_);
       average(rowSeconds_, since(written) / static_cast<double>(batch_), batch_);
       k += static_cast<long long>(batch_);
-      if (several) choice.took(since(began), static_cast<long long>(batch_));
+      if (choosing) choice.took(since(began), static_cast<long long>(batch_));
     }
     for (std::size_t i = 0; i < d_.instances().size(); ++i)
       check(i, component(i).terminate(), "terminate", e.stop, warnings);
@@ -189,6 +190,11 @@ class Run {
   static constexpr double kBatchSeconds = 4e-3;
   static constexpr double kSerialBatchSeconds = 0.5e-3;
   static constexpr double kMoveMargin = 0.05;
+  // The choice of threads begins after this many steps on one thread: an integrator's first steps
+  // cost several times its later ones, and differently on each island (two_mechanisms.yaml: 190 us
+  // per step in the first 6, 50 us after 60), so a trial among them compares unlike steps; it lost
+  // and kept 1 run in 10 on one thread.
+  static constexpr long long kWarmUpSteps = 64;
 
   Component& component(std::size_t i) const { return *d_.instances()[i].component; }
 
