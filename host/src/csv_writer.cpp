@@ -56,13 +56,21 @@ void CsvWriter::begin(const std::vector<std::string>& labels) {
   write(header.data(), header.size(), std::nullopt);
 }
 
-void CsvWriter::row(double time, const std::vector<double>& values) {
+void CsvWriter::row(double time, const std::vector<double>& values) { format(time, values, nullptr); }
+
+void CsvWriter::rowWithTexts(double time, const std::vector<double>& values, const std::vector<std::string>& texts) {
+  format(time, values, &texts);
+}
+
+void CsvWriter::format(double time, const std::vector<double>& values, const std::vector<std::string>* texts) {
   // printf's %.17g (std::to_chars promises the same text), several times faster.
   constexpr std::size_t kMaxNumber = 32;  // "-1.2345678901234567e-308" and a comma
   std::size_t size = (values.size() + 1) * kMaxNumber + 1;
   for (const VariableInfo* v : variables_)
     if (v->type == VariableType::enumeration)
       for (const auto& item : v->items) size += item.name.size();
+  if (texts != nullptr)
+    for (const auto& t : *texts) size += 2 * t.size() + 2;  // every character a doubled quote, and the quotes
   line_.resize(size);
   char* out = line_.data();
   char* const end = line_.data() + line_.size();
@@ -70,6 +78,17 @@ void CsvWriter::row(double time, const std::vector<double>& values) {
   for (std::size_t k = 0; k < values.size(); ++k) {
     *out++ = ',';
     const VariableInfo* v = k < variables_.size() ? variables_[k] : nullptr;
+    if (texts != nullptr && v != nullptr && v->type == VariableType::string) {
+      const std::string& t = (*texts)[k];
+      const bool quoted = t.find_first_of(",\"\r\n") != std::string::npos;
+      if (quoted) *out++ = '"';
+      for (char c : t) {
+        if (c == '"') *out++ = '"';
+        *out++ = c;
+      }
+      if (quoted) *out++ = '"';
+      continue;
+    }
     const EnumerationItem* item =
         v != nullptr && v->type == VariableType::enumeration ? findItem(*v, static_cast<std::int64_t>(values[k])) : nullptr;
     if (item != nullptr) out = std::copy(item->name.begin(), item->name.end(), out);

@@ -131,24 +131,14 @@ class Builder {
       const VariableInfo* v = findVariable(instances[instance].component->info(), ref);
       recorded.push_back({instance, ref, instances[instance].name + "." + v->name + " [" + (v->unit.empty() ? "1" : v->unit) + "]", v});
     };
-    auto isString = [&](std::size_t instance, ValueRef ref) {
-      return findVariable(instances[instance].component->info(), ref)->type == VariableType::string;
-    };
-    if (scenario_.records.empty()) {  // every output the host can record
+    if (scenario_.records.empty()) {  // every output
       for (std::size_t i = 0; i < instances.size(); ++i)
-        for (ValueRef r : refsOf(instances[i].component->info(), Causality::output))
-          if (!isString(i, r)) add(i, r);
+        for (ValueRef r : refsOf(instances[i].component->info(), Causality::output)) add(i, r);
       return;
     }
     for (const auto& r : scenario_.records) {
       const Endpoint e = resolve(instances, r.target, r.where, "record '" + r.target + "'");
-      for (ValueRef ref : e.refs) {
-        if (isString(e.instance, ref))
-          throw HostError(r.where + ": record '" + r.target + "': '" + instances[e.instance].name + "." +
-                          findVariable(instances[e.instance].component->info(), ref)->name +
-                          "' is String; the host records and exchanges numbers and Enumerations only");
-        add(e.instance, ref);
-      }
+      for (ValueRef ref : e.refs) add(e.instance, ref);
     }
   }
 
@@ -173,7 +163,7 @@ class Builder {
                                       });
     if (out.type == VariableType::string)
       throw HostError(context + ": '" + instances[from.instance].name + "." + out.name +
-                      "' is String; the host records and exchanges numbers and Enumerations only");
+                      "' is String; the host connects numbers and Enumerations only (Strings are recorded)");
     if (out.type != in.type || !sameItems)
       throw HostError(context + ": type mismatch: output '" + instances[from.instance].name + "." + out.name + "' is " +
                       text(out) + ", input '" + instances[to.instance].name + "." + in.name + "' is " + text(in));

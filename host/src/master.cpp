@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <utility>
@@ -25,7 +26,12 @@ using Clock = std::chrono::steady_clock;
 
 // The Component call that reads or writes a batch of `type`, for messages.
 const char* getCall(VariableType type) {
-  return type == VariableType::float64 ? "getReal" : type == VariableType::boolean ? "getBoolean" : "getInt64";
+  switch (type) {
+    case VariableType::float64: return "getReal";
+    case VariableType::boolean: return "getBoolean";
+    case VariableType::string: return "getString";
+    default: return "getInt64";
+  }
 }
 const char* setCall(VariableType type) {
   return type == VariableType::float64 ? "setReal" : type == VariableType::boolean ? "setBoolean" : "setInt64";
@@ -41,7 +47,7 @@ void average(double& mean, double sample, std::size_t steps) {
 }
 
 // The recorded variables of one instance and type, read with one call; `offset` is where their
-// values start in a recorded step of the island's history.
+// values start in a recorded step of the island's history (of texts for a String batch).
 struct RecordBatch {
   std::size_t instance;
   VariableType type;
@@ -57,8 +63,11 @@ struct RecordBatch {
 struct alignas(64) IslandRun {
   const Island* island = nullptr;
   std::vector<RecordBatch> records;
-  std::size_t recordedValues = 0;  // per step, over all of `records`
+  std::size_t recordedValues = 0;  // per step, over all of `records` but the String ones
+  std::size_t recordedTexts = 0;   // per step, of the String records
   std::vector<double> history;     // recorded values, step after step of the batch
+  std::vector<std::string> texts;  // recorded String values, step after step of the batch
+  std::vector<const char*> pointers;  // getString's answer
   std::vector<double> slots, values;
   TypedScratch scratch;
   std::vector<double> componentSeconds;  // per island instance, with RunOptions::timeComponents
@@ -99,11 +108,14 @@ class Run {
     }
     for (auto& r : islands_) {
       for (auto& b : r.records) {
-        b.offset = r.recordedValues;
-        r.recordedValues += b.refs.size();
+        std::size_t& count = b.type == VariableType::string ? r.recordedTexts : r.recordedValues;
+        b.offset = count;
+        count += b.refs.size();
       }
       // A batch's history stays within about 8 MiB of recorded values whatever the row's width.
-      longestBatch_ = std::min(longestBatch_, std::max<std::size_t>(1, (std::size_t{1} << 20) / std::max<std::size_t>(1, r.recordedValues)));
+      const std::size_t width = std::max<std::size_t>(1, r.recordedValues + 4 * r.recordedTexts);
+      longestBatch_ = std::min(longestBatch_, std::max<std::size_t>(1, (std::size_t{1} << 20) / width));
+      if (r.recordedTexts > 0) texts_.resize(d.recorded().size());
     }
   }
 
@@ -126,6 +138,7 @@ class Run {
     report(warnings);
     for (auto& r : islands_) {
       r.history.resize(r.recordedValues);
+      r.texts.resize(r.recordedTexts);
       try {
         record(r, 0, e.start);
       } catch (...) {
@@ -148,7 +161,10 @@ class Run {
       const bool parallel = several && (options_.adaptive ? choosing && choice.parallel() : true);
       batch_ = static_cast<std::size_t>(
           std::min<long long>(batchLength(parallel ? kBatchSeconds : kSerialBatchSeconds), steps_ - k));
-      for (auto& r : islands_) r.history.resize(batch_ * r.recordedValues);
+      for (auto& r : islands_) {
+        r.history.resize(batch_ * r.recordedValues);
+        r.texts.resize(batch_ * r.recordedTexts);
+      }
       if (parallel) {
         stepInParallel(task, !wasParallel);
         statistics.parallelSteps += batch_;
@@ -278,9 +294,17 @@ class Run {
   void record(IslandRun& r, std::size_t j, double t) const {
     for (auto& b : r.records) {
       const auto start = options_.timeComponents ? Clock::now() : Clock::time_point{};
-      check(b.instance,
-            readNumbers(component(b.instance), b.type, b.refs, &r.history[j * r.recordedValues + b.offset], r.scratch),
-            getCall(b.type), t, r.warnings, &b.refs, " for recording");
+      Component& c = component(b.instance);
+      if (b.type == VariableType::string) {
+        r.pointers.assign(b.refs.size(), nullptr);
+        check(b.instance, c.getString(b.refs.data(), b.refs.size(), r.pointers.data()), getCall(b.type), t, r.warnings,
+              &b.refs, " for recording");
+        for (std::size_t v = 0; v < b.refs.size(); ++v)
+          r.texts[j * r.recordedTexts + b.offset + v] = r.pointers[v] != nullptr ? r.pointers[v] : "";
+      } else {
+        check(b.instance, readNumbers(c, b.type, b.refs, &r.history[j * r.recordedValues + b.offset], r.scratch),
+              getCall(b.type), t, r.warnings, &b.refs, " for recording");
+      }
       if (options_.timeComponents) r.componentSeconds[local_[b.instance]] += since(start);
     }
   }
@@ -359,10 +383,17 @@ class Run {
       }
       for (const auto& r : islands_)
         for (const auto& b : r.records)
-          for (std::size_t v = 0; v < b.refs.size(); ++v)
-            row_[b.columns[v]] = r.history[j * r.recordedValues + b.offset + v];
+          for (std::size_t v = 0; v < b.refs.size(); ++v) {
+            if (b.type == VariableType::string) {
+              row_[b.columns[v]] = std::numeric_limits<double>::quiet_NaN();
+              texts_[b.columns[v]] = r.texts[j * r.recordedTexts + b.offset + v];
+            } else {
+              row_[b.columns[v]] = r.history[j * r.recordedValues + b.offset + v];
+            }
+          }
       const long long point = first + static_cast<long long>(j);
-      sink_.row(timeAt(point), row_);
+      if (texts_.empty()) sink_.row(timeAt(point), row_);
+      else sink_.rowWithTexts(timeAt(point), row_, texts_);
       if (point > 0 && options_.progress && 100 * point / steps_ != 100 * (point - 1) / steps_)
         options_.progress(static_cast<double>(point) / static_cast<double>(steps_));
     }
@@ -373,6 +404,7 @@ class Run {
   ResultSink& sink_;
   const RunOptions& options_;
   std::vector<double> slots_, row_, values_;  // initialization exchange and the row
+  std::vector<std::string> texts_;            // the row's String values, if it records any
   TypedScratch scratch_;                      // of the initialization exchange
   std::vector<std::size_t> local_;            // instance -> its index in its island
   std::vector<IslandRun> islands_;

@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "mechsim/host/error.hpp"
 
@@ -25,6 +27,21 @@ std::string fileSafe(const std::string& s) {
   return out.empty() ? "1" : out;
 }
 
+// The fields of a CSV line; a field in double quotes may hold commas and doubled quotes (RFC 4180,
+// as the CSV writer writes String values).
+std::vector<std::string> csvFields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool inQuotes = false;
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    const char c = line[k];
+    if (inQuotes && c == '"' && k + 1 < line.size() && line[k + 1] == '"') fields.back() += line[++k];
+    else if (c == '"') inQuotes = !inQuotes;
+    else if (c == ',' && !inQuotes) fields.emplace_back();
+    else fields.back() += c;
+  }
+  return fields;
+}
+
 }  // namespace
 
 std::vector<PlotColumn> readResultColumns(const std::filesystem::path& csv) {
@@ -32,13 +49,12 @@ std::vector<PlotColumn> readResultColumns(const std::filesystem::path& csv) {
   if (!in) throw HostError("results file '" + csv.string() + "' cannot be opened");
   std::string header;
   std::getline(in, header);
-  std::stringstream fields(header);
-  std::string field;
-  std::getline(fields, field, ',');
-  if (field != "time [s]")
+  const std::vector<std::string> labels = csvFields(header);
+  if (labels.front() != "time [s]")
     throw HostError(csv.string() + ":1: not a mechsim results file (the first column must be 'time [s]')");
   std::vector<PlotColumn> columns;
-  for (std::size_t index = 2; std::getline(fields, field, ','); ++index) {
+  for (std::size_t index = 2; index <= labels.size(); ++index) {
+    const std::string& field = labels[index - 1];
     const auto open = field.rfind(" [");
     if (open == std::string::npos || field.back() != ']')
       throw HostError(csv.string() + ":1: column " + std::to_string(index) + " '" + field +
@@ -47,11 +63,13 @@ std::vector<PlotColumn> readResultColumns(const std::filesystem::path& csv) {
   }
   if (columns.empty()) throw HostError(csv.string() + ": no data columns to plot");
   for (std::string line; std::getline(in, line);) {
-    std::stringstream row(line);
-    std::getline(row, field, ',');  // time
-    for (auto& c : columns) {
-      if (!std::getline(row, field, ',')) break;
-      c.hasFiniteValue = c.hasFiniteValue || std::isfinite(std::strtod(field.c_str(), nullptr));
+    const std::vector<std::string> fields = csvFields(line);
+    for (std::size_t k = 0; k < columns.size() && k + 1 < fields.size(); ++k) {
+      const char* text = fields[k + 1].c_str();
+      char* end = nullptr;
+      const double x = std::strtod(text, &end);
+      // An Enumeration's item name or a String is not a number to plot.
+      columns[k].hasFiniteValue = columns[k].hasFiniteValue || (end != text && *end == '\0' && std::isfinite(x));
     }
   }
   return columns;

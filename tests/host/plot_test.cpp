@@ -45,6 +45,23 @@ TEST(Plot, ColumnsWithoutAFiniteValueAreLeftOut) {
   EXPECT_EQ(figures[1].columns[0].name, "b.x");
 }
 
+TEST(Plot, TextColumnsAreLeftOutAndQuotedCommasSplitNothing) {
+  // a.mode is an Enumeration written as its item name, a.label a String holding a comma and a quote.
+  const fs::path csv = writeFile(scratchDir() / "t.csv",
+                                 "time [s],a.mode [1],a.label [1],a.x [m]\n"
+                                 "0,fast,\"say \"\"hi\"\", twice\",1\n1,slow,plain,2\n");
+  const auto columns = readResultColumns(csv);
+  ASSERT_EQ(columns.size(), 3u);
+  EXPECT_FALSE(columns[0].hasFiniteValue);
+  EXPECT_FALSE(columns[1].hasFiniteValue);
+  EXPECT_TRUE(columns[2].hasFiniteValue);
+  const auto figures = planFigures(columns, csv, "out");
+  ASSERT_EQ(figures.size(), 1u);
+  ASSERT_EQ(figures[0].columns.size(), 1u);
+  EXPECT_EQ(figures[0].columns[0].name, "a.x");
+  EXPECT_EQ(figures[0].columns[0].index, 4u);  // gnuplot reads a quoted field as one
+}
+
 TEST(Plot, FileThatIsNoResultsFileIsRefused) {
   const fs::path csv = writeFile(scratchDir() / "r.csv", "t,x\n0,1\n");
   try {

@@ -302,9 +302,7 @@ TEST(ScenarioErrors, ValueOfTheWrongType) {
       {two + "connections: [a.mode_out -> b.n]\n",
        "type mismatch: output 'a.mode_out' is Enumeration (slow, fast), input 'b.n' is Int64"},
       {two + "connections: [a.label_out -> b.n]\n",
-       "'a.label_out' is String; the host records and exchanges numbers and Enumerations only"},
-      {"  - {name: a, kind: fixture.typed}\nrecord: [a.label_out]\n",
-       ":4: record 'a.label_out': 'a.label_out' is String; the host records and exchanges numbers and Enumerations only"},
+       "'a.label_out' is String; the host connects numbers and Enumerations only (Strings are recorded)"},
   };
   for (const auto& c : cases) {
     std::string file;

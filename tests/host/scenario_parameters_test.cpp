@@ -75,6 +75,36 @@ TEST(ScenarioParameters, TypedVariablesAreSetConnectedAndRecorded) {
   EXPECT_THAT(text, HasSubstr("\n1,-7,1,9007199254739993,0,fast,4\n"));
 }
 
+// String outputs recorded as text, on one thread and on two (islands run ahead in batches): plain,
+// and quoted as RFC 4180 asks where the text holds a comma, a quote or a line break.
+TEST(ScenarioParameters, StringOutputsAreRecordedAsText) {
+  Scenario s = parseScenario(kExperiment +
+                                 "components:\n"
+                                 "  - {name: a, kind: fixture.typed, parameters: {label: plain}}\n"
+                                 "  - {name: b, kind: fixture.typed, parameters: {label: 'say \"hi\", twice'}}\n"
+                                 "record: [a.label_out, b.steps, b.label_out]\n",
+                             "strings.yaml");
+  for (unsigned threads : {1u, 2u}) {
+    const fs::path csv = scratchDir() / ("strings" + std::to_string(threads) + ".csv");
+    {
+      Diagram d = Diagram::build(s, fixturePlugins());
+      CsvWriter writer(csv);
+      runDiagram(d, writer, onThreads(threads));
+    }
+    const std::string text = readFile(csv);
+    EXPECT_THAT(text, HasSubstr("time [s],a.label_out [1],b.steps [1],b.label_out [1]\n"
+                                "0,plain,0,\"say \"\"hi\"\", twice\"\n"))
+        << threads;
+    EXPECT_THAT(text, HasSubstr("\n1,plain,4,\"say \"\"hi\"\", twice\"\n")) << threads;
+  }
+  // Recording every output includes the Strings.
+  Scenario all = parseScenario(kExperiment + "components:\n  - {name: a, kind: fixture.typed}\n", "all.yaml");
+  Diagram d = Diagram::build(all, fixturePlugins());
+  std::vector<std::string> labels;
+  for (const auto& r : d.recorded()) labels.push_back(r.label);
+  EXPECT_THAT(labels, ::testing::Contains("a.label_out [1]"));
+}
+
 TEST(ScenarioParameters, OverrideReplacesTheFileValue) {
   Scenario s = parseScenario(kExperiment +
                                  "components:\n"

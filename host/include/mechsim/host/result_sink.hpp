@@ -16,6 +16,12 @@ class ResultSink {
   // names (a row holds its value as a number, as it does Int64 and Boolean values).
   virtual void columns(const std::vector<const VariableInfo*>& /*variables*/) {}
   virtual void row(double time, const std::vector<double>& values) = 0;
+  // A row of a run that records String variables: `texts[k]` is column k's value where column k is
+  // a String (its entry in `values` is NaN), empty elsewhere. Sinks that keep numbers only take the
+  // default, which drops the texts.
+  virtual void rowWithTexts(double time, const std::vector<double>& values, const std::vector<std::string>& /*texts*/) {
+    row(time, values);
+  }
 };
 
 // Keeps nothing: for benchmarks that time the run, not the recording.
