@@ -161,9 +161,6 @@ class Builder {
                                       [](const EnumerationItem& a, const EnumerationItem& b) {
                                         return a.name == b.name && a.value == b.value;
                                       });
-    if (out.type == VariableType::string)
-      throw HostError(context + ": '" + instances[from.instance].name + "." + out.name +
-                      "' is String; the host connects numbers and Enumerations only (Strings are recorded)");
     if (out.type != in.type || !sameItems)
       throw HostError(context + ": type mismatch: output '" + instances[from.instance].name + "." + out.name + "' is " +
                       text(out) + ", input '" + instances[to.instance].name + "." + in.name + "' is " + text(in));

@@ -34,8 +34,20 @@ const char* getCall(VariableType type) {
   }
 }
 const char* setCall(VariableType type) {
-  return type == VariableType::float64 ? "setReal" : type == VariableType::boolean ? "setBoolean" : "setInt64";
+  switch (type) {
+    case VariableType::float64: return "setReal";
+    case VariableType::boolean: return "setBoolean";
+    case VariableType::string: return "setString";
+    default: return "setInt64";
+  }
 }
+
+// The exchange's String values: a slot of a String output holds its text here (and nothing in the
+// slots of numbers), with the pointers getString and setString take.
+struct TextSlots {
+  std::vector<std::string> texts;
+  std::vector<const char*> pointers;
+};
 
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
@@ -69,6 +81,7 @@ struct alignas(64) IslandRun {
   std::vector<std::string> texts;  // recorded String values, step after step of the batch
   std::vector<const char*> pointers;  // getString's answer
   std::vector<double> slots, values;
+  TextSlots textSlots;
   TypedScratch scratch;
   std::vector<double> componentSeconds;  // per island instance, with RunOptions::timeComponents
   std::vector<RunWarning> warnings;
@@ -90,6 +103,7 @@ class Run {
       IslandRun& r = islands_[n];
       r.island = &d.islands()[n];
       r.slots.resize(r.island->slotCount);
+      r.textSlots.texts.resize(r.island->slotCount);
       r.componentSeconds.resize(r.island->instances.size());
       for (std::size_t k = 0; k < r.island->instances.size(); ++k) {
         islandOf[r.island->instances[k]] = n;
@@ -134,7 +148,8 @@ class Run {
     std::vector<RunWarning> warnings;
     for (std::size_t i = 0; i < d_.instances().size(); ++i)
       check(i, component(i).enterInitialization(e.tolerance, e.start, e.stop), "enterInitialization", e.start, warnings);
-    exchange(d_.plan().initialization, e.start, slots_, values_, scratch_, warnings, nullptr);
+    textSlots_.texts.resize(slots_.size());
+    exchange(d_.plan().initialization, e.start, slots_, textSlots_, values_, scratch_, warnings, nullptr);
     report(warnings);
     for (auto& r : islands_) {
       r.history.resize(r.recordedValues);
@@ -263,7 +278,7 @@ class Run {
   }
 
   // Adds each call's time to its component when `timed` is given.
-  void exchange(const std::vector<ExchangeAction>& actions, double t, std::vector<double>& slots,
+  void exchange(const std::vector<ExchangeAction>& actions, double t, std::vector<double>& slots, TextSlots& text,
                 std::vector<double>& values, TypedScratch& scratch, std::vector<RunWarning>& warnings,
                 IslandRun* timed) const {
     for (const auto& a : actions) {
@@ -274,12 +289,27 @@ class Run {
           check(a.instance, c.exitInitialization(), "exitInitialization", t, warnings);
           break;
         case ExchangeAction::Type::getOutputs:
+          if (a.valueType == VariableType::string) {
+            text.pointers.assign(a.refs.size(), nullptr);
+            check(a.instance, c.getString(a.refs.data(), a.refs.size(), text.pointers.data()), getCall(a.valueType), t,
+                  warnings, &a.refs);
+            for (std::size_t k = 0; k < a.slots.size(); ++k)
+              text.texts[a.slots[k]] = text.pointers[k] != nullptr ? text.pointers[k] : "";
+            break;
+          }
           values.resize(a.refs.size());
           check(a.instance, readNumbers(c, a.valueType, a.refs, values.data(), scratch), getCall(a.valueType), t,
                 warnings, &a.refs);
           for (std::size_t k = 0; k < a.slots.size(); ++k) slots[a.slots[k]] = values[k];
           break;
         case ExchangeAction::Type::setInputs:
+          if (a.valueType == VariableType::string) {
+            text.pointers.resize(a.refs.size());
+            for (std::size_t k = 0; k < a.slots.size(); ++k) text.pointers[k] = text.texts[a.slots[k]].c_str();
+            check(a.instance, c.setString(a.refs.data(), a.refs.size(), text.pointers.data()), setCall(a.valueType), t,
+                  warnings, &a.refs);
+            break;
+          }
           values.resize(a.refs.size());
           for (std::size_t k = 0; k < a.slots.size(); ++k) values[k] = slots[a.slots[k]];
           check(a.instance, writeNumbers(c, a.valueType, a.refs, values.data(), scratch), setCall(a.valueType), t,
@@ -327,7 +357,7 @@ class Run {
           if (timed) r.componentSeconds[local_[i]] += since(called);
           check(i, s, "doStep", t, r.warnings);
         }
-        exchange(r.island->step, next, r.slots, r.values, r.scratch, r.warnings, timed ? &r : nullptr);
+        exchange(r.island->step, next, r.slots, r.textSlots, r.values, r.scratch, r.warnings, timed ? &r : nullptr);
         record(r, r.done, next);
         r.warningsAfter.push_back(r.warnings.size());
       }
@@ -405,6 +435,7 @@ class Run {
   const RunOptions& options_;
   std::vector<double> slots_, row_, values_;  // initialization exchange and the row
   std::vector<std::string> texts_;            // the row's String values, if it records any
+  TextSlots textSlots_;                       // of the initialization exchange
   TypedScratch scratch_;                      // of the initialization exchange
   std::vector<std::size_t> local_;            // instance -> its index in its island
   std::vector<IslandRun> islands_;

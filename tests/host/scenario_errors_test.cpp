@@ -302,7 +302,7 @@ TEST(ScenarioErrors, ValueOfTheWrongType) {
       {two + "connections: [a.mode_out -> b.n]\n",
        "type mismatch: output 'a.mode_out' is Enumeration (slow, fast), input 'b.n' is Int64"},
       {two + "connections: [a.label_out -> b.n]\n",
-       "'a.label_out' is String; the host connects numbers and Enumerations only (Strings are recorded)"},
+       "type mismatch: output 'a.label_out' is String, input 'b.n' is Int64"},
   };
   for (const auto& c : cases) {
     std::string file;

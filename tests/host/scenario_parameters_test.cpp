@@ -75,14 +75,16 @@ TEST(ScenarioParameters, TypedVariablesAreSetConnectedAndRecorded) {
   EXPECT_THAT(text, HasSubstr("\n1,-7,1,9007199254739993,0,fast,4\n"));
 }
 
-// String outputs recorded as text, on one thread and on two (islands run ahead in batches): plain,
-// and quoted as RFC 4180 asks where the text holds a comma, a quote or a line break.
-TEST(ScenarioParameters, StringOutputsAreRecordedAsText) {
+// Strings connected and recorded as text, on one thread and on two (islands run ahead in batches):
+// plain, and quoted as RFC 4180 asks where the text holds a comma, a quote or a line break.
+TEST(ScenarioParameters, StringsAreConnectedAndRecordedAsText) {
   Scenario s = parseScenario(kExperiment +
                                  "components:\n"
                                  "  - {name: a, kind: fixture.typed, parameters: {label: plain}}\n"
                                  "  - {name: b, kind: fixture.typed, parameters: {label: 'say \"hi\", twice'}}\n"
-                                 "record: [a.label_out, b.steps, b.label_out]\n",
+                                 "  - {name: c, kind: fixture.typed}\n"
+                                 "connections: [b.label_out -> c.label_in]\n"
+                                 "record: [a.label_out, b.steps, c.label_out]\n",
                              "strings.yaml");
   for (unsigned threads : {1u, 2u}) {
     const fs::path csv = scratchDir() / ("strings" + std::to_string(threads) + ".csv");
@@ -91,8 +93,9 @@ TEST(ScenarioParameters, StringOutputsAreRecordedAsText) {
       CsvWriter writer(csv);
       runDiagram(d, writer, onThreads(threads));
     }
+    // c.label_out is b's label, through the connection (feedthrough: in the same row).
     const std::string text = readFile(csv);
-    EXPECT_THAT(text, HasSubstr("time [s],a.label_out [1],b.steps [1],b.label_out [1]\n"
+    EXPECT_THAT(text, HasSubstr("time [s],a.label_out [1],b.steps [1],c.label_out [1]\n"
                                 "0,plain,0,\"say \"\"hi\"\", twice\"\n"))
         << threads;
     EXPECT_THAT(text, HasSubstr("\n1,plain,4,\"say \"\"hi\"\", twice\"\n")) << threads;
