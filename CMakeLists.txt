@@ -11,6 +11,7 @@ endif()
 
 option(MECHSIM_WERROR "Treat warnings in project code as errors" OFF)
 option(MECHSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(MECHSIM_TSAN "Build with ThreadSanitizer (for the host's multi-threaded tests)" OFF)
 option(MECHSIM_BUILD_TESTS "Build the test suites" ON)
 option(MECHSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 set(MECHSIM_ANCHORS_PREFIX "" CACHE PATH
@@ -30,9 +31,17 @@ find_package(tinyxml2 REQUIRED)  # modelDescription.xml
 # Warnings for project targets only (dependencies are found as SYSTEM includes).
 add_library(mechsim_warnings INTERFACE)
 target_compile_options(mechsim_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${MECHSIM_WERROR}>:-Werror>)
+if(MECHSIM_SANITIZE AND MECHSIM_TSAN)
+  message(FATAL_ERROR "MECHSIM_SANITIZE and MECHSIM_TSAN exclude each other: AddressSanitizer and "
+                      "ThreadSanitizer cannot instrument the same program")
+endif()
 if(MECHSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(MECHSIM_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Plugins land in one folder so the host finds them without configuration.

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds mechsim and runs the whole test suite twice: a Release build with warnings as errors, then
-# an AddressSanitizer + UndefinedBehaviorSanitizer build. Installs missing Debian packages first.
+# an AddressSanitizer + UndefinedBehaviorSanitizer build; then a ThreadSanitizer build of the host
+# and its multi-threaded tests. Installs missing Debian packages first.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 jobs=${MECHSIM_JOBS:-2}
@@ -19,4 +20,15 @@ cmake -S "$root" -B "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DM
 cmake --build "$root/build-sanitize" -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build-sanitize" -j"$jobs" --output-on-failure --timeout 1800
+echo "== ThreadSanitizer build of the host and its multi-threaded tests" >&2
+# The master, its step pool and thread choice, the CLI, and whole scenarios on two threads (two rus6
+# loops). Not the plugin-probe tests whose fixtures crash on purpose: ThreadSanitizer reports the
+# crash itself instead of letting the child die of the signal the tests expect.
+cmake -S "$root" -B "$root/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMECHSIM_WERROR=ON \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DMECHSIM_TSAN=ON -DMECHSIM_BUILD_BENCHMARKS=OFF
+cmake --build "$root/build-tsan" --target host_tests rus6_scenario_tests -j"$jobs"
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+  ctest --test-dir "$root/build-tsan" -j"$jobs" --output-on-failure --timeout 1800 \
+  -R "^(BlocksDemo|Cli|CsvWriter|Island|Master|Plot|Plugin|Scenario|StepPool|ThreadChoice|TwoRus6Loops|Rus6Scenario)" \
+  -E "CrashOrHang|SurvivesPluginsThatCrash"
 echo "== all tests passed" >&2

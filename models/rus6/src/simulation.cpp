@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "mechsim/core/constraint_projection.hpp"
+
 namespace mechsim::rus6 {
 
 namespace {
@@ -122,9 +124,12 @@ void ForwardSimulation::start(double t0, const IkSolution& ik) {
 }
 
 void ForwardSimulation::restart(double t, const Eigen::VectorXd& y) {
-  Eigen::VectorXd q = y.head(nq);
+  Eigen::VectorXd q = y.head(nq), v = y.segment(nq, nv);
+  // An integrated state has drifted off Φ = 0 and J v = 0 (up to 1e-9 m, rus6.md §7.5), more than
+  // the start's residual limit allows.
+  core::projectOntoConstraints(system_, q, v);
   q.segment<4>(System::kQuaternion).normalize();  // projection onto the unit quaternions
-  consistentStart(t, q, y.segment(nq, nv), y[kWork]);
+  consistentStart(t, q, v, y[kWork]);
 }
 
 void ForwardSimulation::continueAcrossTorqueJump(const Vector6d& before, const Vector6d& after) {

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "mechsim/core/constraint_projection.hpp"
 #include "mechsim/core/dae_integrator.hpp"
+#include "mechsim/core/error.hpp"
 #include "mechsim/core/ggl_dae.hpp"
 #include "mechsim/test/ggl_jacobian_check.hpp"
 
@@ -233,6 +235,29 @@ TEST(CartesianPendulum, AccelerationsAtRestAreGravityAlongTheTangent) {
   const Eigen::Vector2d expected = kGravity * std::sin(kTheta0) * Eigen::Vector2d(-std::cos(kTheta0), -std::sin(kTheta0));
   EXPECT_LT((vdot - expected).cwiseAbs().maxCoeff(), 1e-13);  // a 3×3 LU solve of O(10) values
   EXPECT_NEAR(lambda[0], -kMass * kGravity * std::cos(kTheta0) / kLength, 1e-13);
+}
+
+// A drifted state projected back: the nearest point of the circle, q L / |q| (by hand: the least-norm
+// Gauss-Newton steps move q along itself), and v without its radial part, v - q (q.v) / |q|^2. To
+// 1e-15: a few roundings of numbers of order 1.
+TEST(CartesianPendulum, DriftedStateIsProjectedOntoTheRodAndItsTangent) {
+  const CartesianPendulum p(1.0, 0.8, 9.81);
+  Eigen::VectorXd q(2), v(2);
+  q << 0.48 * (1 + 3e-3), -0.64 * (1 + 3e-3);  // 3e-3 off the rod, more than any integrator drifts
+  v << 0.9, 0.7;
+  const Eigen::VectorXd q0 = q, v0 = v;
+  projectOntoConstraints(p, q, v);
+  const Eigen::VectorXd qExpected = 0.8 * q0 / q0.norm();
+  const Eigen::VectorXd vExpected = v0 - qExpected * qExpected.dot(v0) / qExpected.squaredNorm();
+  EXPECT_NEAR((q - qExpected).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((v - vExpected).norm(), 0.0, 1e-15);
+  // A consistent state stays where it is.
+  const Eigen::VectorXd q1 = q, v1 = v;
+  projectOntoConstraints(p, q, v);
+  EXPECT_NEAR((q - q1).norm(), 0.0, 1e-16);
+  EXPECT_NEAR((v - v1).norm(), 0.0, 1e-16);
+  Eigen::VectorXd wrong(3);
+  EXPECT_THROW(projectOntoConstraints(p, wrong, v), InvalidInputError);
 }
 
 TEST(CartesianPendulum, LargeSwingOverTenSecondsMatchesTheExactPeriod) {

@@ -59,8 +59,9 @@ class ForwardSimulation {
   // the torques): q, v from IK, then v̇, λ from [M −Jᵀ; J 0], μ = 0, W = 0. Throws ModelError if the
   // residual at t0 exceeds 1e-10.
   void start(double t0, const IkSolution& ik);
-  // Restarts from a state y (as y()): the quaternion is projected to unit norm, v̇ and λ recomputed
-  // for the torques at t, μ = 0. The plant calls this at every communication point.
+  // Restarts from a state y (as y()): q and v projected onto the constraints (they drift while
+  // integrated), the quaternion to unit norm, v̇ and λ recomputed for the torques at t, μ = 0. The
+  // plant calls this for its first step and after saveState/restoreState.
   void restart(double t, const Eigen::VectorXd& y);
   // The held torques step from `before` to `after` at the current time: IDA continues across the
   // jump of v̇, λ and Ẇ (core::DaeIntegrator::continueAcrossJump) instead of restarting.
