@@ -162,6 +162,9 @@ void HumanoidForwardDynamics::advanceTo(double t) {
       if (next > t + 1e-12 * Ts) break;
       ida_->advanceTo(next);
       switchSupport();
+      // t is this exchange up to round-off (e.g. 500 steps of 1 ms summed to 0.5 + 4e-16): IDA
+      // refuses to integrate so short a remainder (IDA_ILL_INPUT, tout too close to t0).
+      if (t <= next + 1e-12 * Ts) return;
     }
   }
   if (t > time()) ida_->advanceTo(t);
