@@ -51,6 +51,10 @@ class Plant final : public SliderCrankComponent {
     // atol far below rtol makes IDA's first step after each restart so small (~1e-11 s) that the
     // index-2 Newton matrix is numerically singular; positions and velocities are O(1) here.
     options.absoluteTolerance = tolerance_;
+    // IDA's own first-step estimate after a restart shrinks with the speed; fast through the bottom
+    // of a free swing (t ≈ 0.21 s from rest) it fell to 1e-21 s, where the index-2 Newton matrix is
+    // singular too (IDA_CONV_FAIL). 1 µs is far below any communication step and IDA adapts from it.
+    options.initialStepSize = 1e-6;
     ida_ = std::make_unique<mechsim::core::DaeIntegrator>(
         dae_->size(),
         [this](double t, mechsim::core::ConstVectorRef y, mechsim::core::ConstVectorRef yp, mechsim::core::VectorRef r) {
