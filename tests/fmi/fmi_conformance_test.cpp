@@ -192,7 +192,13 @@ INSTANTIATE_TEST_SUITE_P(
         FaultCase{"terminate_anytime", "fmu.lifecycle", "Terminate in Instantiated returned ok instead of an error"},
         FaultCase{"accept_nan", "fmu.invalid_values", "Set of 'T' = nan in Instantiated returned ok instead of an error"},
         FaultCase{"lossy_state", "component.determinism", "after restoreState: doStep(0.0100"},
-        FaultCase{"fixed_step", "component.step_size", "declares canHandleVariableStepSize but doStep"}),
+        FaultCase{"fixed_step", "component.step_size", "declares canHandleVariableStepSize but doStep"},
+        // At rest with the start values (u = y = 0): only the moved inputs show it.
+        FaultCase{"fixed_internal_step", "component.step_honoured",
+                  "with every input moved: doStep(0, 0.002) ends bit for bit where doStep(0, 0.001) does"},
+        FaultCase{"stateful_get", "component.getters", "changed the results of the steps that followed"},
+        FaultCase{"late_unsaved_state", "component.long_horizon",
+                  "the state saved at t = 0.05 s and stepping again differs from the first time"}),
     [](const ::testing::TestParamInfo<FaultCase>& info) { return info.param.fault; });
 
 TEST(FmiConformanceCli, ChecksAnFmuWithJUnitOutput) {
@@ -201,7 +207,7 @@ TEST(FmiConformanceCli, ChecksAnFmuWithJUnitOutput) {
   const auto good = runMechsim("conformance '" + std::string(MECHSIM_LAG_GAIN_FMU2) + "' --junit '" + junit.string() + "'");
   EXPECT_EQ(good.exitCode, 0) << good.output;
   EXPECT_NE(good.output.find("PASS  fmu.model_structure"), std::string::npos) << good.output;
-  EXPECT_NE(good.output.find("summary: 17 passed, 0 failed, 0 skipped"), std::string::npos) << good.output;
+  EXPECT_NE(good.output.find("summary: 20 passed, 0 failed, 0 skipped"), std::string::npos) << good.output;
   std::ifstream in(junit);
   const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(xml.find("name=\"fmu.token\""), std::string::npos) << xml;

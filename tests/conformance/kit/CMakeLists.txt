@@ -2,8 +2,8 @@
 # command body (runCli) and a stand-alone runner program, mechsim-conformance.
 add_library(mechsim_conformance STATIC
   src/behaviour_checks.cpp src/cli.cpp src/component_harness.cpp src/description_check.cpp
-  src/dynamics_checks.cpp src/feedthrough_check.cpp src/ik_checks.cpp src/invalid_values_check.cpp src/isolation.cpp src/junit.cpp
-  src/lifecycle_check.cpp src/mechanism_support.cpp src/metadata_check.cpp src/runner.cpp src/si_units.cpp)
+  src/dynamics_checks.cpp src/feedthrough_check.cpp src/getters_check.cpp src/ik_checks.cpp src/invalid_values_check.cpp src/isolation.cpp src/junit.cpp
+  src/lifecycle_check.cpp src/long_horizon_check.cpp src/mechanism_support.cpp src/metadata_check.cpp src/runner.cpp src/si_units.cpp src/step_honoured_check.cpp)
 add_library(mechsim::conformance ALIAS mechsim_conformance)
 set_target_properties(mechsim_conformance PROPERTIES EXPORT_NAME conformance)
 target_include_directories(mechsim_conformance PUBLIC

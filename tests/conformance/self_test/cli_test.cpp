@@ -36,7 +36,7 @@ TEST(ConformanceCli, OneKindWithJUnit) {
   const std::string xml = ::testing::TempDir() + "conformance_cli_test.xml";
   std::ostringstream out;
   EXPECT_EQ(runCli({fixturePlugin("correct"), "--kind", "slider_crank.ik", "--junit", xml}, out), 0) << out.str();
-  EXPECT_EQ(countLines(out.str(), "PASS"), 11) << out.str();  // descriptor + 10 component checks
+  EXPECT_EQ(countLines(out.str(), "PASS"), 14) << out.str();  // descriptor + 13 component checks
   std::ifstream in(xml);
   std::stringstream content;
   content << in.rdbuf();

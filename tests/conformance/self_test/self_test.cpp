@@ -19,8 +19,8 @@ TEST(ConformanceKit, CorrectFixturePassesEveryCheck) {
   const Report r = runPlugin(fixturePlugin("correct"));
   EXPECT_EQ(r.count(Verdict::failed), 0) << failures(r);
   EXPECT_EQ(r.count(Verdict::skipped), 0);
-  // plugin.descriptor + 9 component checks × 3 kinds + 8 mechanism checks.
-  EXPECT_EQ(r.results.size(), 1u + 10u * 3u + 8u);
+  // plugin.descriptor + 13 component checks × 3 kinds + 8 mechanism checks.
+  EXPECT_EQ(r.results.size(), 1u + 13u * 3u + 8u);
 }
 
 // A NaN output with a warning naming it is what a documented singular output does: no defect.
@@ -58,7 +58,11 @@ INSTANTIATE_TEST_SUITE_P(
                       Defect{"wrong_ik_velocity", "ik.velocity", "mechanism"},
                       Defect{"inconsistent_inverse_dynamics", "dynamics.inverse_forward", "mechanism"},
                       Defect{"wrong_abi", "plugin.descriptor", "plugin"},
-                      Defect{"silent_nan_output", "component.run", "slider_crank.plant"}),
+                      Defect{"silent_nan_output", "component.run", "slider_crank.plant"},
+                      Defect{"undeclared_feedthrough", "component.feedthrough", "slider_crank.ik"},
+                      Defect{"fixed_internal_step", "component.step_honoured", "slider_crank.plant"},
+                      Defect{"late_unsaved_state", "component.long_horizon", "slider_crank.plant"},
+                      Defect{"stateful_getter", "component.getters", "slider_crank.plant"}),
     [](const ::testing::TestParamInfo<Defect>& info) { return std::string(info.param.fixture); });
 
 TEST(ConformanceKit, CrashIsReportedWithTheSignalAndTheCall) {

@@ -10,6 +10,9 @@
 #define LAG_GAIN_FAULT_ACCEPT_NAN 4       /* NaN and Inf are set like any value */
 #define LAG_GAIN_FAULT_LOSSY_STATE 5      /* an FMU state does not keep the time */
 #define LAG_GAIN_FAULT_FIXED_STEP 6       /* declares a variable step, refuses a step size other than the first */
+#define LAG_GAIN_FAULT_FIXED_INTERNAL_STEP 7 /* every doStep advances the lag by 1 ms, whatever h is */
+#define LAG_GAIN_FAULT_STATEFUL_GET 8        /* every get adds 1e-3 to the input u of the next step */
+#define LAG_GAIN_FAULT_LATE_UNSAVED_STATE 9  /* y reads high by the time stepped beyond 70 ms, which no FMU state keeps */
 
 #ifndef LAG_GAIN_FAULT
 #define LAG_GAIN_FAULT 0

@@ -36,6 +36,8 @@ typedef struct {
   ModelState s;
   char name[256];
   ModelLog log;
+  int reads;      /* LAG_GAIN_FAULT_STATEFUL_GET: gets since the last step */
+  double stepped; /* LAG_GAIN_FAULT_LATE_UNSAVED_STATE: time stepped since instantiation */
 } Model;
 
 /* The state right after instantiation (also after reset). */
@@ -78,6 +80,8 @@ static int model_set(Model* m, unsigned vr, double x) {
 static int model_get(Model* m, unsigned vr, double* x) {
   if (vr >= VR_COUNT || vr == VR_STEPS) return model_fail(m, "get: no real variable with this value reference");
   *x = m->s.value[vr];
+  if (LAG_GAIN_HAS_FAULT(STATEFUL_GET)) ++m->reads;
+  if (LAG_GAIN_HAS_FAULT(LATE_UNSAVED_STATE) && vr == VR_Y && m->stepped > 0.07) *x += m->stepped - 0.07;
   return OK;
 }
 
@@ -101,15 +105,18 @@ static int model_terminate(Model* m) {
 }
 
 static int model_step(Model* m, double t, double h) {
-  const double u = m->s.value[VR_U];
+  const double u = m->s.value[VR_U] + (LAG_GAIN_HAS_FAULT(STATEFUL_GET) ? 1e-3 * m->reads : 0.0);
+  const double advance = LAG_GAIN_HAS_FAULT(FIXED_INTERNAL_STEP) ? 1e-3 : h;
   if (m->s.phase != STEPPING) return model_fail(m, "doStep: not in step mode");
   if (fabs(t - m->s.value[VR_TIME]) > 1e-9 * (1 + fabs(t)) || !(h > 0)) return model_fail(m, "doStep: wrong time or step");
   if (LAG_GAIN_HAS_FAULT(FIXED_STEP) && m->s.firstStep > 0 && h != m->s.firstStep)
     return model_fail(m, "doStep: only the first step size is accepted");
   if (m->s.firstStep == 0) m->s.firstStep = h;
-  m->s.value[VR_Y] = u + (m->s.value[VR_Y] - u) * exp(-h / m->s.value[VR_T]);
+  m->s.value[VR_Y] = u + (m->s.value[VR_Y] - u) * exp(-advance / m->s.value[VR_T]);
   m->s.value[VR_TIME] = t + h;
   ++m->s.steps;
+  m->reads = 0;
+  m->stepped += h;
   return OK;
 }
 

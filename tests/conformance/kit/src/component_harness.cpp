@@ -62,10 +62,11 @@ std::string readNumbers(Component& c, const std::vector<ValueRef>& refs, std::ve
   return {};
 }
 
-Stimulus perturbedInputs(const ComponentInfo& info) {
-  Stimulus s = startInputs(info);
-  for (double& x : s.values) x += 1e-3 * std::max(1.0, std::abs(x));
-  return s;
+Stimulus perturbedInputs(const ComponentInfo& info) { return perturbedInputs(startInputs(info)); }
+
+Stimulus perturbedInputs(Stimulus from) {
+  for (double& x : from.values) x += 1e-3 * std::max(1.0, std::abs(x));
+  return from;
 }
 
 std::string callError(const Component& c, const std::string& call, Status s) {

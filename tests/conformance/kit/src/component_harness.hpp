@@ -32,6 +32,8 @@ std::string readNumbers(Component& c, const std::vector<ValueRef>& refs, std::ve
                         std::string* warning = nullptr);
 // Every input moved off its start value by 1e-3 · max(1, |start|), so two instances differ.
 Stimulus perturbedInputs(const ComponentInfo& info);
+// Every input of `from` moved the same way off its value there.
+Stimulus perturbedInputs(Stimulus from);
 
 // Outputs after exitInitialization and after each step.
 struct Trace {

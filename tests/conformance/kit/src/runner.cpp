@@ -24,12 +24,15 @@ const std::vector<Check>& componentChecks() {
       {"component.metadata", {"component.instantiate"}},
       {"component.lifecycle", {"component.instantiate"}},
       {"component.run", {"component.instantiate"}},
-      {"component.determinism", {"component.run"}},
+      {"component.getters", {"component.run"}},
+      {"component.determinism", {"component.getters"}},
+      {"component.long_horizon", {"component.determinism"}},
       {"component.independence", {"component.run"}},
       {"component.threads", {"component.independence"}},
       {"component.invalid_values", {"component.run"}},
       {"component.feedthrough", {"component.run"}},
       {"component.step_size", {"component.run"}},
+      {"component.step_honoured", {"component.run"}},
   };
   return checks;
 }
@@ -53,12 +56,15 @@ Finding runComponentCheck(const std::string& name, const ComponentFactory& make,
   if (name == "component.metadata") return checkMetadata(make);
   if (name == "component.lifecycle") return checkLifecycle(make);
   if (name == "component.run") return checkStandardRun(make);
+  if (name == "component.getters") return checkGetters(make);
   if (name == "component.determinism") return checkDeterminism(make);
+  if (name == "component.long_horizon") return checkLongHorizon(make);
   if (name == "component.independence") return checkIndependence(make);
   if (name == "component.threads") return checkThreads(make);
   if (name == "component.invalid_values") return checkInvalidValues(make);
   if (name == "component.feedthrough") return checkFeedthrough(make);
-  return checkStepSize(make);
+  if (name == "component.step_size") return checkStepSize(make);
+  return checkStepHonoured(make);
 }
 
 Finding runMechanismCheck(const std::string& name, const MechanismFactory& make) {

@@ -28,12 +28,15 @@ const std::vector<FmuCheck>& fmuChecks() {
       {"fmu.token", {"component.instantiate"}},
       {"fmu.lifecycle", {"component.instantiate"}},
       {"component.run", {"component.instantiate"}},
-      {"component.determinism", {"component.run"}},
+      {"component.getters", {"component.run"}},
+      {"component.determinism", {"component.getters"}},
+      {"component.long_horizon", {"component.determinism"}},
       {"component.independence", {"component.run"}},
       {"component.threads", {"component.independence"}},
       {"fmu.invalid_values", {"component.run"}},
       {"component.feedthrough", {"component.run"}},
       {"component.step_size", {"component.run"}},
+      {"component.step_honoured", {"component.run"}},
   };
   return checks;
 }
@@ -59,11 +62,14 @@ Finding runCheck(const std::string& name, const std::string& fmu) {
   if (name == "fmu.token") return checkFmuToken(fmu);
   if (name == "fmu.lifecycle") return checkFmuLifecycle(unguarded);
   if (name == "component.run") return checkStandardRun(make);
+  if (name == "component.getters") return checkGetters(make);
   if (name == "component.determinism") return checkDeterminism(make);
+  if (name == "component.long_horizon") return checkLongHorizon(make);
   if (name == "component.independence") return checkIndependence(make);
   if (name == "component.threads") return checkThreads(make);
   if (name == "fmu.invalid_values") return checkFmuInvalidValues(unguarded);
   if (name == "component.feedthrough") return checkFeedthrough(make);
+  if (name == "component.step_honoured") return checkStepHonoured(make);
   // Varying steps where the FMU declares it can; FMI leaves other step sizes undefined rather than
   // requiring a refusal, so a fixed-step FMU is not tried with one.
   if (!make()->info().canHandleVariableStepSize)

@@ -42,5 +42,15 @@ Finding checkFeedthrough(const ComponentFactory& make);
 // component.step_size: varying communication steps are accepted if canHandleVariableStepSize, and
 // otherwise a step size other than the first is refused with an error status.
 Finding checkStepSize(const ComponentFactory& make);
+// component.step_honoured: from the start (start values, and every input moved), the continuous
+// Float64 outputs after one step of 2h agree with those after two steps of h to 1e3 x the tolerance
+// (relative to max(1, |y|)) and, if they move over h, do not end bit for bit where one step of h ends.
+Finding checkStepHonoured(const ComponentFactory& make);
+// component.getters: reading every variable and then the outputs several times between steps, or
+// reading nothing, leaves the outputs of the steps bit-identical to reading them once per step.
+Finding checkGetters(const ComponentFactory& make);
+// component.long_horizon: two fresh instances stay bit-identical over 1 s (1005 steps), and states
+// saved at 50 ms, 250 ms, 500 ms and 1 s, restored at the end, repeat the 5 steps that followed.
+Finding checkLongHorizon(const ComponentFactory& make);
 
 }  // namespace mechsim::conformance
