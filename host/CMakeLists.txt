@@ -1,7 +1,7 @@
 # The host: plugin loading (mechsim::host_plugins), scenarios and the master (mechsim::host), and the
 # `mechsim` command-line program. The host never links a model library.
 
-add_library(mechsim_host_plugins STATIC src/plugin_loader.cpp src/plugin_probe.cpp)
+add_library(mechsim_host_plugins STATIC src/plugin_loader.cpp src/plugin_probe.cpp src/writable_by_others.cpp)
 add_library(mechsim::host_plugins ALIAS mechsim_host_plugins)
 target_include_directories(mechsim_host_plugins PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

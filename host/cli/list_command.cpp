@@ -38,6 +38,10 @@ int listCommand(const std::vector<std::string>& argv) {
       std::cout << "    " << k.name << (k.description ? std::string("  ") + k.description : "") << "\n";
     }
   }
+  if (!plugins.warnings().empty()) {
+    std::cout << "warnings:\n";
+    for (const auto& w : plugins.warnings()) std::cout << "  " << w << "\n";
+  }
   if (!plugins.failures().empty()) {
     std::cout << "load failures:\n";
     for (const auto& f : plugins.failures()) std::cout << "  " << f.reason << "\n";

@@ -12,8 +12,10 @@ std::vector<std::filesystem::path> searchPath(Arguments& args) {
 
 host::PluginRegistry loadPlugins(const std::vector<std::filesystem::path>& path, bool warn) {
   host::PluginRegistry registry(path);
-  if (warn)
+  if (warn) {
+    for (const auto& w : registry.warnings()) std::cerr << "mechsim: warning: " << w << "\n";
     for (const auto& f : registry.failures()) std::cerr << "mechsim: warning: " << f.reason << "\n";
+  }
   return registry;
 }
 

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "plugin_probe.hpp"
+#include "writable_by_others.hpp"
 
 namespace mechsim::host {
 
@@ -126,16 +127,28 @@ PluginRegistry::PluginRegistry(const std::vector<fs::path>& searchPath) {
   for (const auto& p : searchPath) addPath(p);
 }
 
+void PluginRegistry::checkPermissions(const fs::path& path, const char* what) {
+  std::error_code ec;
+  const fs::path key = fs::weakly_canonical(path, ec);
+  if (!permissionsChecked_.insert(ec ? path : key).second) return;
+  if (const std::string who = writableByOthers(path); !who.empty())
+    warnings_.push_back(std::string(what) + " '" + path.string() + "' is " + who +
+                        ", who could make mechsim run their code (chmod go-w it)");
+}
+
 void PluginRegistry::addPath(const fs::path& folderOrFile) {
   std::error_code ec;
   if (!fs::is_directory(folderOrFile, ec)) {
     if (fs::exists(folderOrFile, ec)) {
+      // Whoever can write the folder can replace the file.
+      checkPermissions(folderOrFile.parent_path().empty() ? "." : folderOrFile.parent_path(), "plugin folder");
       addFile(folderOrFile);
     } else {
       failures_.push_back({folderOrFile, "plugin folder '" + folderOrFile.string() + "' does not exist"});
     }
     return;
   }
+  checkPermissions(folderOrFile, "plugin folder");
   const std::string suffix = boost::dll::shared_library::suffix().string();
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(folderOrFile, ec))
@@ -148,6 +161,7 @@ void PluginRegistry::addPath(const fs::path& folderOrFile) {
 bool PluginRegistry::addFile(const fs::path& file) {
   // Generous for a load (tens of milliseconds), short enough that a hanging file does not look like a hung host.
   constexpr std::chrono::milliseconds kProbeTimeout{10000};
+  checkPermissions(file, "plugin file");
   if (const std::string refused = probePluginInChild(file, kProbeTimeout); !refused.empty()) {
     failures_.push_back({file, refused});
     return false;

@@ -184,6 +184,21 @@ TEST(Cli, ListShowsPluginsKindsAndLoadFailures) {
   EXPECT_THAT(r.output, HasSubstr("libmechsim_host_fixture_future_abi.so': plugin ABI version"));
 }
 
+TEST(Cli, WarnsOnceAboutAPluginFolderOthersCanWrite) {
+  const fs::path folder = scratchDir() / "plugins";
+  fs::create_directory(folder);
+  fs::copy_file(kFixturePlugin, folder / kFixturePlugin.filename());
+  fs::permissions(folder, fs::perms::others_write, fs::perm_options::add);
+  const std::string twice = " --plugin-path '" + folder.string() + "' --plugin-path '" + folder.string() + "'";
+  const CommandResult r = runMechsim("describe fixture.gain" + twice);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  const std::string warning = "mechsim: warning: plugin folder '" + folder.string() + "' is writable by every user";
+  const auto first = r.output.find(warning);
+  EXPECT_NE(first, std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find(warning, first + 1), std::string::npos) << r.output;
+  EXPECT_THAT(runMechsim("list" + twice).output, HasSubstr("warnings:\n  plugin folder '" + folder.string() + "'"));
+}
+
 TEST(Cli, RunGoesOnPastBrokenPlugins) {
   const fs::path dir = scratchDir();
   const fs::path scenario = writeFile(dir / "s.yaml", kScenario);

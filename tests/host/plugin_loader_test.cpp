@@ -7,6 +7,11 @@
 
 #include <cstdlib>
 
+#include <grp.h>
+#include <pwd.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "host_test_support.hpp"
 #include "mechsim/host/plugin_loader.hpp"
 
@@ -116,6 +121,65 @@ TEST(PluginRegistry, SameFileTwiceOnThePathIsLoadedOnce) {
   const PluginRegistry registry({kFixtureDir, kFixturePlugin});
   EXPECT_EQ(registry.plugins().size(), 1u);
   EXPECT_TRUE(registry.failures().empty());
+}
+
+// A plugin file or search-path folder that others can write is a way into every run: warned about,
+// once per path, naming it; the plugin still loads.
+TEST(PluginRegistry, WarnsOncePerPathWritableByOthers) {
+  const fs::path dir = scratchDir();
+  const fs::path folder = dir / "plugins", file = folder / "libmechsim_host_fixture.so";
+  fs::create_directory(folder);
+  fs::copy_file(kFixturePlugin, file);
+  fs::permissions(folder, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec);
+  fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  EXPECT_TRUE(PluginRegistry({folder}).warnings().empty());
+
+  fs::permissions(file, fs::perms::others_write, fs::perm_options::add);
+  const PluginRegistry writableFile({folder, file, folder});  // the file is reached three times
+  ASSERT_EQ(writableFile.warnings().size(), 1u);
+  EXPECT_EQ(writableFile.warnings()[0], "plugin file '" + file.string() +
+                                            "' is writable by every user, who could make mechsim run their code "
+                                            "(chmod go-w it)");
+  ASSERT_EQ(writableFile.plugins().size(), 1u);  // a warning, not a refusal
+
+  fs::permissions(file, fs::perms::others_write, fs::perm_options::remove);
+  fs::permissions(folder, fs::perms::others_write, fs::perm_options::add);
+  const PluginRegistry writableFolder({folder, folder});
+  ASSERT_EQ(writableFolder.warnings().size(), 1u);
+  EXPECT_THAT(writableFolder.warnings()[0], HasSubstr("plugin folder '" + folder.string() + "' is writable by every user"));
+  // A plugin file named on the path: its folder is checked too (whoever writes it can swap the file).
+  const PluginRegistry single({file});
+  ASSERT_EQ(single.warnings().size(), 1u);
+  EXPECT_THAT(single.warnings()[0], HasSubstr("plugin folder '" + folder.string() + "'"));
+}
+
+TEST(PluginRegistry, GroupWriteWarnsUnlessTheGroupIsTheOwnersPrivateGroup) {
+  const fs::path dir = scratchDir();
+  const fs::path file = dir / "libmechsim_host_fixture.so";
+  fs::copy_file(kFixturePlugin, file);
+  fs::permissions(dir, fs::perms::owner_all);
+  fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::group_write);
+  struct stat s {};
+  ASSERT_EQ(::stat(file.c_str(), &s), 0);
+  const passwd* owner = getpwuid(s.st_uid);
+  const group* g = getgrgid(s.st_gid);
+  ASSERT_TRUE(owner && g);
+  // A new file gets its creator's primary group; Debian names it after the user (root: group root).
+  const bool privateGroup = owner->pw_gid == s.st_gid && std::string(g->gr_name) == owner->pw_name;
+  const PluginRegistry registry({file});
+  if (privateGroup) {
+    EXPECT_TRUE(registry.warnings().empty()) << registry.warnings()[0];
+  } else {
+    ASSERT_EQ(registry.warnings().size(), 1u);
+    EXPECT_THAT(registry.warnings()[0], HasSubstr("is writable by group '" + std::string(g->gr_name) + "'"));
+  }
+  // A group shared with others (only root, or a member, may give the file to it; else not tried).
+  const group* shared = getgrnam("nogroup");
+  if (shared && shared->gr_gid != s.st_gid && chown(file.c_str(), s.st_uid, shared->gr_gid) == 0) {
+    const PluginRegistry registryShared({file});
+    ASSERT_EQ(registryShared.warnings().size(), 1u);
+    EXPECT_THAT(registryShared.warnings()[0], HasSubstr("'" + file.string() + "' is writable by group 'nogroup'"));
+  }
 }
 
 TEST(PluginRegistry, UnknownKindNamesTheKnownKinds) {

@@ -7,6 +7,7 @@
 // deleter keeps the library loaded, so no object outlives its code.
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -83,6 +84,10 @@ class PluginRegistry {
 
   const std::vector<std::shared_ptr<const Plugin>>& plugins() const noexcept { return plugins_; }
   const std::vector<LoadFailure>& failures() const noexcept { return failures_; }
+  // One message per search-path folder or plugin file (or folder of a plugin file named on the path)
+  // that users other than its owner can write: they could make the host run their code. The plugin
+  // is still loaded.
+  const std::vector<std::string>& warnings() const noexcept { return warnings_; }
 
   // The plugin offering `kind`, or nullptr.
   const Plugin* pluginForKind(const std::string& kind) const noexcept;
@@ -99,6 +104,10 @@ class PluginRegistry {
  private:
   std::vector<std::shared_ptr<const Plugin>> plugins_;
   std::vector<LoadFailure> failures_;
+  std::vector<std::string> warnings_;
+  std::set<std::filesystem::path> permissionsChecked_;  // each path is warned about once
+
+  void checkPermissions(const std::filesystem::path& path, const char* what);
 };
 
 }  // namespace mechsim::host
