@@ -28,7 +28,7 @@ components:
   - name: gait
     kind: trajectory.gait
     parameters:
-      gait.balanced: 1
+      gait.balanced: true
   - name: ik
     kind: humanoid.ik
   - name: pd
@@ -39,8 +39,8 @@ components:
   - name: id
     kind: humanoid.inverse_dynamics
     parameters:
-      id.method: 1
-      id.base_acceleration: 1
+      id.method: rnea
+      id.base_acceleration: stance_weld
   - name: plant
     kind: humanoid.plant
 

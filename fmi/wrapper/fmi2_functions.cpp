@@ -155,8 +155,8 @@ fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
     if (succeeded(s))
       for (std::size_t k = 0; k < nvr; ++k) {
         if (values[k] < INT_MIN || values[k] > INT_MAX)
-          return i.refuse("fmi2GetInteger", "value reference " + std::to_string(vr[k]) + " holds " +
-                                                std::to_string(values[k]) + ", beyond the 32 bits of an fmi2Integer");
+          return i.refuse("fmi2GetInteger", i.variableText(vr[k]) + " holds " + std::to_string(values[k]) +
+                                                ", beyond the 32 bits of an fmi2Integer");
         value[k] = static_cast<fmi2Integer>(values[k]);
       }
     return s;

@@ -105,6 +105,13 @@ Status FmuInstance::refuse(const char* function, const std::string& why) {
   return Status::error;
 }
 
+std::string FmuInstance::variableText(ValueRef ref) const {
+  const std::string reference = "value reference " + std::to_string(ref);
+  for (const auto& v : component_->info().variables)
+    if (v.valueRef == ref) return std::string(toString(v.type)) + " '" + v.name + "' (" + reference + ")";
+  return reference;
+}
+
 Status FmuInstance::unsupported(const char* function, const std::string& why) {
   return refuse(function, "not supported by this FMU: " + why);
 }

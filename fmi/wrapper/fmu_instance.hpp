@@ -82,6 +82,8 @@ class FmuInstance {
   Status unsupported(const char* function, const std::string& why);
   // A call the state machine refuses, or a bad argument: logs and returns error, state unchanged.
   Status refuse(const char* function, const std::string& why);
+  // "Int64 'total' (value reference 4)", for messages about one variable.
+  std::string variableText(ValueRef ref) const;
 
  private:
   FmuInstance(const Setup& setup, std::unique_ptr<PluginLibrary> library, FmuManifest manifest);

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <sstream>
 
+#include "mechsim/value.hpp"
+
 namespace mechsim::host {
 
 std::vector<SolverCounters> solverCounters(const Diagram& diagram) {
@@ -16,9 +18,9 @@ std::vector<SolverCounters> solverCounters(const Diagram& diagram) {
     SolverCounters c{instance.name, steps, {}};
     for (const VariableInfo& v : instance.component->info().variables) {
       if (v.causality != Causality::local || v.name.compare(0, prefix, kSolverStatisticsPrefix) != 0) continue;
-      double value = 0.0;
-      if (instance.component->getReal(&v.valueRef, 1, &value) == Status::ok)
-        c.perStep.emplace_back(v.name.substr(prefix), value / steps);
+      Value value;  // Int64 counters (plugins/sdk solver_statistics.hpp); any number type is read
+      if (getValue(*instance.component, v, value) == Status::ok && v.type != VariableType::string)
+        c.perStep.emplace_back(v.name.substr(prefix), toNumber(value) / steps);
     }
     if (!c.perStep.empty()) all.push_back(std::move(c));
   }

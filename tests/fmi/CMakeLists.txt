@@ -75,10 +75,12 @@ endforeach()
 # MECHSIM_REFERENCE_FMUS (optional) is a folder of third-party Reference FMUs with expected results.
 set(MECHSIM_REFERENCE_FMUS "" CACHE PATH
     "Folder with the Modelica Reference FMUs (fmi2/, fmi3/, expected/); the import test skips them if empty")
+# fmi_typed_test exports the host test fixture fixture.typed (tests/host/fixtures).
 mechsim_add_gtest(NAME fmi_import_tests SOURCES fmi_import_test.cpp fmi_broken_fmu_test.cpp fmi_round_trip_test.cpp
-  fmi_reference_fmus_test.cpp
+  fmi_reference_fmus_test.cpp fmi_typed_test.cpp
   LINK mechsim::host PkgConfig::LIBZIP)
-add_dependencies(fmi_import_tests mechsim lag_gain3_fmu lag_gain2_fmu mechsim_fmu3 mechsim_fmu2)
+add_dependencies(fmi_import_tests mechsim lag_gain3_fmu lag_gain2_fmu mechsim_fmu3 mechsim_fmu2
+  mechsim_plugin_host_fixture)
 foreach(plugin blocks rus6 rrrur3 humanoid)
   if(TARGET mechsim_plugin_${plugin})
     add_dependencies(fmi_import_tests mechsim_plugin_${plugin})
@@ -89,7 +91,8 @@ target_compile_definitions(fmi_import_tests PRIVATE
   MECHSIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
   MECHSIM_LAG_GAIN_FMU3="${CMAKE_CURRENT_BINARY_DIR}/lag_gain3.fmu"
   MECHSIM_LAG_GAIN_FMU2="${CMAKE_CURRENT_BINARY_DIR}/lag_gain2.fmu"
-  MECHSIM_REFERENCE_FMUS="${MECHSIM_REFERENCE_FMUS}")
+  MECHSIM_REFERENCE_FMUS="${MECHSIM_REFERENCE_FMUS}"
+  MECHSIM_HOST_FIXTURE_DIR="${MECHSIM_HOST_FIXTURE_DIR}")
 
 # The conformance kit's FMU checks (tests/conformance/kit, fmu_runner.hpp): the good FMUs (both
 # hand-written ones, exported ones) pass every check; each broken FMU, a faulty variant of lag_gain/

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -26,6 +27,14 @@ std::string number(double x) {
     if (std::strtod(text, nullptr) == x) break;
   }
   return text;
+}
+
+// FMI 2.0 Integer and Enumeration values are 32-bit ints (FMI 2.0 §3.2.2): a start or item value
+// beyond that is an export error, not a value someone else's importer would cut.
+void requireInt32(const VariableInfo& v, std::int64_t n, const char* what) {
+  if (n >= std::numeric_limits<std::int32_t>::min() && n <= std::numeric_limits<std::int32_t>::max()) return;
+  throw std::invalid_argument(std::string(toString(v.type)) + " '" + v.name + "': " + what + " " + std::to_string(n) +
+                              " is beyond the 32 bits of an FMI 2.0 Integer (FMI 3.0 has Int64)");
 }
 
 bool isInitialUnknown(const VariableInfo& v) { return v.causality == Causality::output && v.initial == Initial::calculated; }
@@ -138,6 +147,7 @@ class Writer {
       type->SetAttribute("name", v.name.c_str());
       XMLElement* items = fmi3_ ? type : child(type, "Enumeration");
       for (const auto& item : v.items) {
+        if (!fmi3_) requireInt32(v, item.value, ("item '" + item.name + "' =").c_str());
         XMLElement* e = child(items, "Item");
         e->SetAttribute("name", item.name.c_str());
         e->SetAttribute("value", std::to_string(item.value).c_str());
@@ -147,8 +157,8 @@ class Writer {
   }
 
   // The element of a variable's type: FMI 3.0 Float64/Int64/Boolean/String/Enumeration, FMI 2.0
-  // Real/Integer/Boolean/String/Enumeration (an FMI 2.0 Integer has 32 bits; the component checks its
-  // values against that range when they are set through fmi2SetInteger).
+  // Real/Integer/Boolean/String/Enumeration (an FMI 2.0 Integer has 32 bits: start and item values
+  // beyond are refused here, values read beyond by fmi2GetInteger).
   const char* typeElement(VariableType t) const {
     switch (t) {
       case VariableType::float64: return fmi3_ ? "Float64" : "Real";
@@ -174,6 +184,7 @@ class Writer {
         if (const double* x = std::get_if<double>(&value)) {
           typed->SetAttribute("start", number(*x).c_str());
         } else if (const std::int64_t* n = std::get_if<std::int64_t>(&value)) {
+          if (!fmi3_) requireInt32(v, *n, "start value");
           typed->SetAttribute("start", std::to_string(*n).c_str());
         } else if (const bool* b = std::get_if<bool>(&value)) {
           typed->SetAttribute("start", *b ? "true" : "false");

@@ -117,8 +117,8 @@ class Fmu2Component final : public FmuComponent {
       return Status::error;
     for (std::size_t k = 0; k < count; ++k) {
       if (values[k] < std::numeric_limits<fmi2Integer>::min() || values[k] > std::numeric_limits<fmi2Integer>::max())
-        return refuse("setInt64: " + std::to_string(values[k]) + " for #" + std::to_string(refs[k]) +
-                      " is beyond the 32 bits of an FMI 2.0 Integer");
+        return refuse("setInt64: " + std::to_string(values[k]) + " for " + toString(variable(refs[k])->type) + " '" +
+                      variable(refs[k])->name + "' is beyond the 32 bits of an FMI 2.0 Integer");
       integers_[k] = static_cast<fmi2Integer>(values[k]);
     }
     if (setInteger_ == nullptr) return refuse("fmi2SetInteger: the FMU declares no variable of this type that can be set");

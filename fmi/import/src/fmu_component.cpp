@@ -93,9 +93,7 @@ bool FmuComponent::finite(const ValueRef* refs, std::size_t count, const double*
 bool FmuComponent::ofType(const char* call, const ValueRef* refs, std::size_t count, VariableType a,
                           VariableType b) noexcept {
   for (std::size_t k = 0; k < count; ++k) {
-    const VariableInfo* v = nullptr;
-    for (const auto& candidate : description_.info.variables)
-      if (candidate.valueRef == refs[k]) v = &candidate;
+    const VariableInfo* v = variable(refs[k]);
     if (v != nullptr && (v->type == a || v->type == b)) continue;
     try {
       refuse(std::string(call) + ": " +
@@ -110,16 +108,17 @@ bool FmuComponent::ofType(const char* call, const ValueRef* refs, std::size_t co
 
 bool FmuComponent::validItems(const char* call, const ValueRef* refs, std::size_t count,
                               const std::int64_t* values) noexcept {
-  for (std::size_t k = 0; k < count; ++k)
-    for (const auto& v : description_.info.variables)
-      if (v.valueRef == refs[k] && v.type == VariableType::enumeration && findItem(v, values[k]) == nullptr) {
-        try {
-          refuse(std::string(call) + ": " + std::to_string(values[k]) + " is no item of Enumeration '" + v.name +
-                 "' (" + itemNames(v) + ")");
-        } catch (...) {
-        }
-        return false;
+  for (std::size_t k = 0; k < count; ++k) {
+    const VariableInfo* v = variable(refs[k]);
+    if (v != nullptr && v->type == VariableType::enumeration && findItem(*v, values[k]) == nullptr) {
+      try {
+        refuse(std::string(call) + ": " + std::to_string(values[k]) + " is no item of Enumeration '" + v->name +
+               "' (" + itemNames(*v) + ")");
+      } catch (...) {
       }
+      return false;
+    }
+  }
   return true;
 }
 

@@ -83,6 +83,12 @@ class FmuComponent : public Component {
         return true;
     return false;
   }
+  // The variable of value reference `ref`, or null.
+  const VariableInfo* variable(ValueRef ref) const noexcept {
+    for (const auto& v : description_.info.variables)
+      if (v.valueRef == ref) return &v;
+    return nullptr;
+  }
   // Enumeration values that are none of the items are refused like NaN.
   bool validItems(const char* call, const ValueRef* refs, std::size_t count, const std::int64_t* values) noexcept;
   // The message to throw when instantiation returned NULL.

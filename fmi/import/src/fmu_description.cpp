@@ -5,8 +5,10 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -229,11 +231,14 @@ class DescriptionReader {
     r_.fail(typed, std::string("declaredType '") + declared + "' is not in <TypeDefinitions>");
   }
 
+  // An Int64 (FMI 3.0) or an FMI 2.0 Integer or Enumeration value, which has 32 bits (FMI 2.0 §3.2.2).
   std::int64_t integer(const XMLElement* e, const char* attribute, const std::string& text) const {
     std::int64_t n = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), n);
     if (text.empty() || error != std::errc() || end != text.data() + text.size())
       r_.fail(e, std::string("attribute '") + attribute + "': '" + text + "' is not a whole number");
+    if (!r_.fmi3() && (n < std::numeric_limits<std::int32_t>::min() || n > std::numeric_limits<std::int32_t>::max()))
+      r_.fail(e, std::string("attribute '") + attribute + "': '" + text + "' is beyond the 32 bits of an FMI 2.0 Integer");
     return n;
   }
 

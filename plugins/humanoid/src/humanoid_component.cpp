@@ -12,15 +12,17 @@ namespace {
 
 using humanoid::HumanoidParameters;
 
-// A scalar model key exposed as a component parameter; `get` reads its value from a parameter set.
+// A scalar model key exposed as a component parameter; `get` reads its value from a parameter set. A
+// key with items is an Enumeration whose item values are the numbers HumanoidParameters::set takes.
 struct KeySpec {
   const char* name;
   const char* unit;
   const char* description;
   double (*get)(const HumanoidParameters&);
+  std::vector<EnumerationItem> items = {};
 };
 
-// id.mode defaults to this: "as the parameter set" (the sets differ only in id.mode, humanoid.md §6.5).
+// id.mode defaults to this item: "as the parameter set" (the sets differ only in id.mode, humanoid.md §6.5).
 constexpr double kFromSet = -1.0;
 
 const KeySpec kKeys[] = {
@@ -46,12 +48,14 @@ const KeySpec kKeys[] = {
     {"sole.toe", "m", "sole rectangle: toe tip ahead of S", [](const HumanoidParameters& p) { return p.soleToe; }},
     {"sole.half_width", "m", "sole rectangle: half width", [](const HumanoidParameters& p) { return p.soleHalfWidth; }},
     {"contact.friction", "1", "friction coefficient for the weld-validity flag", [](const HumanoidParameters& p) { return p.friction; }},
-    {"ik.foot_point", "1", "IK foot point: 0 = ankle centre A, 1 = toe CoM (thesis R_p)",
-     [](const HumanoidParameters& p) { return p.ikFootPoint == humanoid::FootPoint::ankle ? 0.0 : 1.0; }},
+    {"ik.foot_point", "", "IK foot point",
+     [](const HumanoidParameters& p) { return p.ikFootPoint == humanoid::FootPoint::ankle ? 0.0 : 1.0; },
+     {{"ankle", 0, "ankle centre A"}, {"toe_cg", 1, "toe CoM (thesis R_p)"}}},
     {"ik.singular_tol", "1", "singularity threshold of the leg IK", [](const HumanoidParameters& p) { return p.ikSingularTol; }},
-    {"id.mode", "1", "-1 = as the parameter set, 0 = physical, 1 = thesis", [](const HumanoidParameters&) { return kFromSet; }},
-    {"id.tdot", "1", "0 = correct Tdot, 1 = the thesis's Tdot (E13; test V18 only)",
-     [](const HumanoidParameters& p) { return p.thesisTdot ? 1.0 : 0.0; }},
+    {"id.mode", "", "inverse dynamics mode (humanoid.md §10)", [](const HumanoidParameters&) { return kFromSet; },
+     {{"from_set", -1, "as the parameter set"}, {"physical", 0, "physical mode (§10.4)"}, {"thesis", 1, "thesis mode (§10.3)"}}},
+    {"id.tdot", "", "Tdot of the NOC", [](const HumanoidParameters& p) { return p.thesisTdot ? 1.0 : 0.0; },
+     {{"correct", 0, "correct Tdot"}, {"thesis", 1, "the thesis's Tdot (E13; test V18 only)"}}},
 };
 
 }  // namespace
@@ -103,20 +107,24 @@ void HumanoidComponent::declareModelParameters() {
                 itemsNamed(parameterSetNames()));
   const HumanoidParameters defaults = HumanoidParameters::defaults();
   keys_.reserve(std::size(kKeys));
-  for (const KeySpec& k : kKeys) keys_.push_back({k.name, k.get(defaults)});
-  for (std::size_t i = 0; i < keys_.size(); ++i)
-    addParameter(kKeys[i].name, &keys_[i].value, kKeys[i].unit, kKeys[i].description);
+  for (const KeySpec& k : kKeys) keys_.push_back({k.name, k.get(defaults), static_cast<std::int64_t>(k.get(defaults))});
+  for (std::size_t i = 0; i < keys_.size(); ++i) {
+    const KeySpec& k = kKeys[i];
+    if (k.items.empty()) addParameter(k.name, &keys_[i].value, k.unit, k.description);
+    else asEnumeration(addParameter(k.name, &keys_[i].item, k.description), k.items);
+  }
 }
 
 HumanoidParameters HumanoidComponent::modelParameters() const {
   HumanoidParameters p = parameterSet(static_cast<int>(parameterSet_));
   const HumanoidParameters base = p;
   // mass.total first: explicit keys win over its scaling (humanoid.md §6.6).
+  auto value = [&](std::size_t i) { return kKeys[i].items.empty() ? keys_[i].value : static_cast<double>(keys_[i].item); };
   for (std::size_t i = 0; i < keys_.size(); ++i)
-    if (keys_[i].name == "mass.total" && keys_[i].value != kKeys[i].get(base)) p.set(keys_[i].name, keys_[i].value);
+    if (keys_[i].name == "mass.total" && value(i) != kKeys[i].get(base)) p.set(keys_[i].name, value(i));
   for (std::size_t i = 0; i < keys_.size(); ++i) {
-    if (keys_[i].name == "mass.total" || keys_[i].value == kKeys[i].get(base)) continue;
-    p.set(keys_[i].name, keys_[i].value);
+    if (keys_[i].name == "mass.total" || value(i) == kKeys[i].get(base)) continue;
+    p.set(keys_[i].name, value(i));
   }
   return p;
 }

@@ -9,9 +9,11 @@ namespace mechsim::humanoid_plugin {
 InverseDynamicsComponent::InverseDynamicsComponent()
     : HumanoidComponent(kKind, kDescription), q_(humanoid::kNq), v_(humanoid::kNv), a_(humanoid::kNv) {
   declareModelParameters();
-  addParameter("id.method", &method_, "1", "0 = natural orthogonal complement (thesis), 1 = recursive Newton-Euler");
-  addParameter("id.base_acceleration", &baseAcceleration_, "1",
-               "0 = pelvis acceleration from the input; 1 = the one that keeps the stance foot welded (single support)");
+  asEnumeration(addParameter("id.method", &method_, "inverse dynamics algorithm"),
+                {{"noc", 0, "natural orthogonal complement (thesis)"}, {"rnea", 1, "recursive Newton-Euler"}});
+  asEnumeration(addParameter("id.base_acceleration", &baseAcceleration_, "pelvis acceleration"),
+                {{"input", 0, "the pelvis acceleration of the input"},
+                 {"stance_weld", 1, "the one that keeps the stance foot welded (single support)"}});
   declareFrame("pelvis", "pelvis", Causality::input, pelvis_, "pelvis point c");
   const auto& names = jointNames();
   std::vector<ValueRef> q, v, a;
@@ -24,8 +26,8 @@ InverseDynamicsComponent::InverseDynamicsComponent()
   addPort("joint_rates", Causality::input, v);
   addPort("joint_accelerations", Causality::input, a);
   addPort("stance", Causality::input,
-          {addInput("left.stance", &stance_[0], "1", "1 if the left foot is in stance"),
-           addInput("right.stance", &stance_[1], "1", "1 if the right foot is in stance")});
+          {addInput("left.stance", &stance_[0], "true if the left foot is in stance"),
+           addInput("right.stance", &stance_[1], "true if the right foot is in stance")});
 
   const std::vector<ValueRef> in = allInputs();
   std::vector<ValueRef> tau, base;
@@ -54,9 +56,7 @@ InverseDynamicsComponent::InverseDynamicsComponent()
 }
 
 void InverseDynamicsComponent::onEnterInitialization(double, double, double) {
-  if (method_ != 0 && method_ != 1) throw core::InvalidInputError("parameter 'id.method' must be 0 (NOC) or 1 (RNEA)");
-  if (baseAcceleration_ != 0 && baseAcceleration_ != 1)
-    throw core::InvalidInputError("parameter 'id.base_acceleration' must be 0 (input) or 1 (stance weld)");
+  // id.method and id.base_acceleration are Enumerations: setInt64 admits only their items.
   const humanoid::HumanoidParameters p = modelParameters();
   const auto method = method_ == 0 ? humanoid::IdMethod::noc : humanoid::IdMethod::rnea;
   model_ = std::make_unique<humanoid::HumanoidModel>(p);
@@ -64,7 +64,7 @@ void InverseDynamicsComponent::onEnterInitialization(double, double, double) {
   weld_ = std::make_unique<humanoid::StanceWeld>(*model_);
   if (p.idMode == humanoid::IdMode::thesis) {
     if (baseAcceleration_ == 1)
-      throw core::InvalidInputError("id.base_acceleration = 1 needs physical mode (id.mode = 0)");
+      throw core::InvalidInputError("id.base_acceleration = stance_weld needs physical mode (id.mode = physical)");
     humanoid::HumanoidParameters physical = p;
     physical.idMode = humanoid::IdMode::physical;
     physicalModel_ = std::make_unique<humanoid::HumanoidModel>(physical);
@@ -87,14 +87,13 @@ void InverseDynamicsComponent::evaluateOutputs() {
     v_[6 + j] = joints_.v[k];
     a_[6 + j] = joints_.a[k];
   }
-  const bool stance[2] = {stance_[0] > 0.5, stance_[1] > 0.5};
   if (baseAcceleration_ == 1) {
-    if (stance[0] == stance[1])
-      throw core::InvalidInputError("id.base_acceleration = 1 needs exactly one stance foot");
-    weld_->setBaseAcceleration(q_, v_, stance[0] ? humanoid::Side::left : humanoid::Side::right, a_);
+    if (stance_[0] == stance_[1])
+      throw core::InvalidInputError("id.base_acceleration = stance_weld needs exactly one stance foot");
+    weld_->setBaseAcceleration(q_, v_, stance_[0] ? humanoid::Side::left : humanoid::Side::right, a_);
   }
-  id_->compute(q_, v_, a_, stance, result_);
-  if (physicalId_) physicalId_->compute(q_, v_, a_, stance, physical_);
+  id_->compute(q_, v_, a_, stance_, result_);
+  if (physicalId_) physicalId_->compute(q_, v_, a_, stance_, physical_);
   const humanoid::InverseDynamicsResult& ground = physicalId_ ? physical_ : result_;
   // Double support, no support or a lifting foot: a status warning (humanoid.md §10.4), outputs still valid.
   if (!ground.warning.empty()) warn(ground.warning);

@@ -13,9 +13,11 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
   declareModelParameters();
   addParameter("fd.rtol", &rtol_, "1", "IDA relative tolerance");
   addParameter("fd.atol", &atol_, "1", "IDA absolute tolerance of q and v");
-  addParameter("contact.mode", &contactMode_, "1", "0 = alternating stance weld, 1 = none (flight)");
+  asEnumeration(addParameter("contact.mode", &contactMode_, "ground contact"),
+                {{"alternating", 0, "alternating stance weld"}, {"none", 1, "none (flight)"}});
   addParameter("contact.step_time", &stepTime_, "s", "support exchange every step_time");
-  addParameter("contact.first_stance", &firstStance_, "1", "0 = left foot welded first, 1 = right");
+  asEnumeration(addParameter("contact.first_stance", &firstStance_, "the foot welded first"),
+                {{"left", 0, "left foot"}, {"right", 1, "right foot"}});
   const auto& names = jointNames();
   std::vector<ValueRef> tau, iq, iv;
   for (std::size_t j = 0; j < names.size(); ++j)
@@ -58,8 +60,8 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
   declareContactMonitors(monitors_, "ZMP = centre of pressure of the stance foot (world); see zmp.defined",
                          "true if the stance normal force is > contact.min_normal_force", contact);
   addPort("stance", Causality::output,
-          {addOutput("left.stance", &stance_[0], "1", "1 while the left foot is welded", init),
-           addOutput("right.stance", &stance_[1], "1", "1 while the right foot is welded", init)});
+          {addOutput("left.stance", &stance_[0], "true while the left foot is welded", init),
+           addOutput("right.stance", &stance_[1], "true while the right foot is welded", init)});
   addOutput("constraint_residual", &residual_, "1", "max |Phi|, |J nu| (m, rad, m/s, rad/s)", init);
   addOutput("quat_norm_error", &normError_, "1", "|quat| - 1 (kept by the kinematics)", init);
   addOutput("energy", &energy_, "J", "kinetic + potential energy", init);
@@ -88,8 +90,7 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
 }
 
 void PlantComponent::onEnterInitialization(double, double startTime, double) {
-  if (contactMode_ != 0 && contactMode_ != 1) throw core::InvalidInputError("parameter 'contact.mode' must be 0 or 1");
-  if (firstStance_ != 0 && firstStance_ != 1) throw core::InvalidInputError("parameter 'contact.first_stance' must be 0 or 1");
+  // contact.mode and contact.first_stance are Enumerations: setInt64 admits only their items.
   if (!(rtol_ > 0) || !(atol_ > 0)) throw core::InvalidInputError("parameters 'fd.rtol' and 'fd.atol' must be > 0");
   sdk::requireJacobianReuse("fd.jacobian_reuse", jacobianReuse_);
   model_ = std::make_unique<humanoid::HumanoidModel>(modelParameters());

@@ -23,7 +23,7 @@ const ComponentKind kKinds[] = {
 }  // namespace
 
 const PluginDescriptor* humanoidPlugin() noexcept {
-  static const PluginDescriptor descriptor{kAbiMajor, kAbiMinor, "humanoid", "1.2.0", kKinds,
+  static const PluginDescriptor descriptor{kAbiMajor, kAbiMinor, "humanoid", "2.0.0", kKinds,
                                            static_cast<std::uint32_t>(sizeof(kKinds) / sizeof(kKinds[0])),
                                            &sdk::createMechanism<HumanoidMechanism>};
   return &descriptor;

@@ -20,7 +20,7 @@ const ComponentKind kKinds[] = {
 }  // namespace
 
 const PluginDescriptor* rrrur3Plugin() noexcept {
-  static const PluginDescriptor descriptor{kAbiMajor, kAbiMinor, "rrrur3", "1.1.0", kKinds,
+  static const PluginDescriptor descriptor{kAbiMajor, kAbiMinor, "rrrur3", "2.0.0", kKinds,
                                            static_cast<std::uint32_t>(sizeof(kKinds) / sizeof(kKinds[0])),
                                            &createMechanism};
   return &descriptor;

@@ -16,13 +16,14 @@ const char* kLoadNames[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
 const std::vector<std::string> kModelParameters = {
     "h21", "beta32", "h43", "h65", "h87", "h109", "h1312", "h1514", "beta1716", "m1", "m2", "m3", "m4",
     "xG1", "yG1", "zG1", "xG2", "yG2", "zG2", "xG3", "yG3", "zG3", "xG4", "yG4", "zG4", "link_radius",
-    "m5", "xG5", "yG5", "zG5", "g", "thesis_z57", "platform_cog_at_centre", "fe_world_fixed"};
+    "m5", "xG5", "yG5", "zG5", "g"};
+// The model's on/off options (rrrur3.md §4.2), Booleans declared right after the Float64 parameters.
+const char* kModelOptions[3] = {"thesis_z57", "platform_cog_at_centre", "fe_world_fixed"};
 
 std::string unitOf(const std::string& name) {
   if (name.rfind("beta", 0) == 0) return "rad";
   if (name[0] == 'm' && name.size() == 2) return "kg";
   if (name == "g") return "m/s2";
-  if (name.find('_') != std::string::npos && name != "link_radius") return "1";
   return "m";
 }
 }  // namespace
@@ -53,6 +54,10 @@ void Rrrur3Component::declareModelParameters() {
     parameterValues_[k] = defaultValues_[k] = defaults.get(parameterNames_[k]);
     addParameter(parameterNames_[k], &parameterValues_[k], unitOf(parameterNames_[k]),
                  "rrrur3 model parameter (docs/mechanisms/rrrur3.md §4), all chains");
+  }
+  for (std::size_t k = 0; k < options_.size(); ++k) {
+    options_[k] = defaultOptions_[k] = defaults.get(kModelOptions[k]) != 0.0;
+    addParameter(kModelOptions[k], &options_[k], "rrrur3 model option (docs/mechanisms/rrrur3.md §4.2), all chains");
   }
 }
 
@@ -88,6 +93,8 @@ void Rrrur3Component::buildModel() {
   rrrur3::Parameters p = rrrur3::Parameters::named(rrrur3::Parameters::setNames()[static_cast<std::size_t>(parameterSet_)]);
   for (std::size_t k = 0; k < parameterNames_.size(); ++k)
     if (parameterValues_[k] != defaultValues_[k]) p.set(parameterNames_[k], parameterValues_[k]);
+  for (std::size_t k = 0; k < options_.size(); ++k)
+    if (options_[k] != defaultOptions_[k]) p.set(kModelOptions[k], options_[k] ? 1.0 : 0.0);
   for (int i = 0; i < rrrur3::kChains; ++i)
     if (!(codes_[i] >= 0 && codes_[i] <= 7))
       throw core::InvalidInputError("parameter 'chain" + std::to_string(i + 1) + ".code' must be 0..7");

@@ -30,7 +30,7 @@ const mechsim::ComponentKind kKinds[] = {
      &create<mechsim::rus6_plugin::makePlantComponent>},
 };
 
-const mechsim::PluginDescriptor kDescriptor = {mechsim::kAbiMajor, mechsim::kAbiMinor, "rus6", "1.1.0", kKinds,
+const mechsim::PluginDescriptor kDescriptor = {mechsim::kAbiMajor, mechsim::kAbiMinor, "rus6", "2.0.0", kKinds,
                                                static_cast<std::uint32_t>(sizeof(kKinds) / sizeof(kKinds[0])),
                                                &createMechanism};
 

@@ -15,21 +15,21 @@ void requireJacobianReuse(const char* parameter, double value) {
 }
 
 void SolverStatistics::set(const core::DaeStatistics& s) {
-  steps = static_cast<double>(s.steps);
-  residualEvaluations = static_cast<double>(s.residualEvaluations);
-  jacobianResidualEvaluations = static_cast<double>(s.jacobianResidualEvaluations);
-  jacobianEvaluations = static_cast<double>(s.jacobianEvaluations);
-  luFactorizations = static_cast<double>(s.linearSolverSetups);
-  newtonIterations = static_cast<double>(s.nonlinearIterations);
-  errorTestFailures = static_cast<double>(s.errorTestFailures);
-  convergenceFailures = static_cast<double>(s.nonlinearConvergenceFailures);
-  reinitializations = static_cast<double>(s.reinitializations);
+  steps = s.steps;
+  residualEvaluations = s.residualEvaluations;
+  jacobianResidualEvaluations = s.jacobianResidualEvaluations;
+  jacobianEvaluations = s.jacobianEvaluations;
+  luFactorizations = s.linearSolverSetups;
+  newtonIterations = s.nonlinearIterations;
+  errorTestFailures = s.errorTestFailures;
+  convergenceFailures = s.nonlinearConvergenceFailures;
+  reinitializations = s.reinitializations;
 }
 
 void ComponentBase::declareSolverStatistics(SolverStatistics& s) {
   const struct {
     const char* name;
-    double* value;
+    std::int64_t* value;
     const char* description;
   } counters[] = {
       {"steps", &s.steps, "IDA steps since the start"},
@@ -43,7 +43,7 @@ void ComponentBase::declareSolverStatistics(SolverStatistics& s) {
       {"convergence_failures", &s.convergenceFailures, "steps rejected for Newton non-convergence"},
       {"reinitializations", &s.reinitializations, "(re)starts of IDA from consistent values, the first included"},
   };
-  for (const auto& c : counters) addLocal(std::string(kSolverStatisticsPrefix) + c.name, c.value, "1", c.description);
+  for (const auto& c : counters) addLocal(std::string(kSolverStatisticsPrefix) + c.name, c.value, c.description);
 }
 
 }  // namespace mechsim::sdk

@@ -59,10 +59,10 @@ void wire(Component& from, Component& to, const std::string& prefix = "", bool m
     const std::string name = v.name.substr(prefix.size());
     for (const auto& w : from.info().variables)
       if (w.causality == Causality::output && w.name == name) {
-        double x = 0.0;
-        const Status s = from.getReal(&w.valueRef, 1, &x);
+        Value x;  // of the output's type (the stance flags are Booleans)
+        const Status s = getValue(from, w, x);
         EXPECT_TRUE(s == Status::ok || (mayWarn && s == Status::warning)) << from.lastMessage();
-        ASSERT_EQ(set(to, v.name, x), Status::ok) << to.lastMessage();
+        ASSERT_EQ(setValue(to, v, x), Status::ok) << to.lastMessage();
       }
   }
 }

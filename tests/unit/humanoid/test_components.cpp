@@ -144,10 +144,16 @@ TEST(HumanoidComponents, BadInputNamesTheElement) {
   EXPECT_EQ(far.ik.getReal(&k, 1, &x), Status::error);
   EXPECT_NE(far.ik.lastMessage().find("right leg: out of reach"), std::string::npos) << far.ik.lastMessage();
 
+  // gait.datum is an Enumeration: a value that is none of its items is refused when set.
   GaitComponent gait;
-  ASSERT_EQ(set(gait, "gait.datum", 3), Status::ok);
+  EXPECT_EQ(set(gait, "gait.datum", 3), Status::error);
+  EXPECT_NE(gait.lastMessage().find("3 is no item of Enumeration 'gait.datum' (A1, A2)"), std::string::npos)
+      << gait.lastMessage();
+  // gait.n_steps is an Int64 with a range, checked when the gait is built.
+  ASSERT_EQ(set(gait, "gait.n_steps", 1000), Status::ok);
   EXPECT_NE(gait.enterInitialization(1e-8, 0, 1), Status::ok);
-  EXPECT_NE(gait.lastMessage().find("gait.datum"), std::string::npos) << gait.lastMessage();
+  EXPECT_NE(gait.lastMessage().find("parameter 'gait.n_steps' must be in [0, 999], got 1000"), std::string::npos)
+      << gait.lastMessage();
 }
 
 }  // namespace

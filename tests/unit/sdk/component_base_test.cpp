@@ -43,6 +43,30 @@ class Integrator : public mechsim::sdk::ComponentBase {
   double gain = 1.0, warnAbove = 1e9, u = 0.0, x = 0.0, twiceU = 0.0, inverseU = 0.0;
 };
 
+// String state: `log` appends the String input `word` at every step.
+class Log : public mechsim::sdk::ComponentBase {
+ public:
+  Log() : ComponentBase("test.log", "log += word at every step") {
+    wordRef = addInput("word", &word, "appended at every step");
+    logRef = addOutput("log", &log, "the words of every step, in order");
+  }
+  mechsim::ValueRef wordRef, logRef;
+
+ private:
+  void step(double, double) override { log += word; }
+  std::string word, log;
+};
+
+std::string text(mechsim::Component& c, mechsim::ValueRef ref) {
+  const char* value = nullptr;
+  EXPECT_EQ(c.getString(&ref, 1, &value), Status::ok) << c.lastMessage();
+  return value != nullptr ? value : "(null)";
+}
+
+void setText(mechsim::Component& c, mechsim::ValueRef ref, const char* value) {
+  EXPECT_EQ(c.setString(&ref, 1, &value), Status::ok) << c.lastMessage();
+}
+
 double get(Integrator& c, mechsim::ValueRef ref) {
   double value = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(mechsim::succeeded(c.getReal(&ref, 1, &value))) << c.lastMessage();
@@ -155,6 +179,31 @@ TEST(ComponentBase, RestoreStateRepeatsStepsBitForBit) {
   ASSERT_EQ(c.restoreState(saved), Status::ok);
   ASSERT_EQ(c.doStep(0.1, 0.1), Status::ok);
   EXPECT_EQ(get(c, c.outputRef), first);
+}
+
+TEST(ComponentBase, RestoreStateBringsBackStringValues) {
+  Log c;
+  ASSERT_EQ(c.enterInitialization(0.0, 0.0, 1.0), Status::ok);
+  ASSERT_EQ(c.exitInitialization(), Status::ok);
+  setText(c, c.wordRef, "a ");
+  ASSERT_EQ(c.doStep(0.0, 0.1), Status::ok);
+  mechsim::ComponentState saved;
+  ASSERT_EQ(c.saveState(saved), Status::ok);
+  EXPECT_EQ(saved.texts.size(), 2u);  // word and log
+  setText(c, c.wordRef, "longer word, with commas;");
+  ASSERT_EQ(c.doStep(0.1, 0.1), Status::ok);
+  ASSERT_EQ(text(c, c.logRef), "a longer word, with commas;");
+  ASSERT_EQ(c.restoreState(saved), Status::ok);
+  EXPECT_EQ(text(c, c.logRef), "a ");
+  EXPECT_EQ(text(c, c.wordRef), "a ");
+  ASSERT_EQ(c.doStep(0.1, 0.1), Status::ok);
+  EXPECT_EQ(text(c, c.logRef), "a a ");
+  // A state with another number of texts is not one of this component.
+  saved.texts.pop_back();
+  EXPECT_EQ(c.restoreState(saved), Status::error);
+  EXPECT_NE(c.lastMessage().find("restoreState: the state is not one of this component"), std::string::npos)
+      << c.lastMessage();
+  EXPECT_EQ(text(c, c.logRef), "a a ");  // nothing changed
 }
 
 }  // namespace

@@ -252,5 +252,28 @@ TEST(HumanoidWalkScenario, TracksTheBalancedGaitWithTheZmpInsideTheSoleAndSmooth
   expectTorquesWithoutChatter(r);
 }
 
+// The modes and flags are Enumerations, Int64 and Booleans: item names, whole numbers and true/false
+// are taken, and a value of another type is an error naming the variable, its type and the value.
+TEST(HumanoidScenarioParameters, TypedModesTakeTheirValuesAndRefuseOthers) {
+  const fs::path dir = kWork / "typed";
+  const std::string walk = "run '" + (kScenarios / "humanoid_walk.yaml").string() + "' --stop 0.002 -o typed.csv";
+  // --set COMPONENT.VARIABLE: the components gait and id have variables gait.* and id.*.
+  EXPECT_EQ(runMechsim(dir, walk + " --set gait.gait.n_steps=3 --set gait.gait.first_swing=right --set id.id.method=noc "
+                                   "--set id.id.mode=physical --set plant.contact.first_stance=left "
+                                   "--set gait.gait.balanced=false"),
+            0)
+      << log(dir);
+  const std::pair<const char*, const char*> wrong[] = {
+      {"gait.gait.balanced=1", "'gait.balanced' is Boolean, but '1' is neither true nor false"},
+      {"gait.gait.n_steps=2.5", "'gait.n_steps' is Int64, but '2.5' is not a whole number"},
+      {"id.id.method=1", "'id.method' is Enumeration, but '1' is none of its items (noc, rnea)"},
+      {"plant.contact.mode=flight", "'contact.mode' is Enumeration, but 'flight' is none of its items (alternating, none)"},
+  };
+  for (const auto& [assignment, message] : wrong) {
+    EXPECT_EQ(runMechsim(dir, walk + " --set " + assignment), 1) << assignment;
+    EXPECT_NE(log(dir).find(message), std::string::npos) << assignment << ":\n" << log(dir);
+  }
+}
+
 }  // namespace
 }  // namespace mechsim::test

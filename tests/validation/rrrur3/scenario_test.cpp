@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "mechsim/host/diagram.hpp"
+#include "mechsim/host/error.hpp"
 #include "mechsim/host/master.hpp"
 #include "mechsim/host/plugin_loader.hpp"
 #include "mechsim/host/scenario.hpp"
@@ -41,15 +44,27 @@ class Rows final : public mechsim::host::ResultSink {
   std::vector<std::vector<double>> rows_;
 };
 
-// Runs a scenario file, its stop time cut to `stop` s under the sanitizers (test/horizon.hpp).
-Rows run(const char* scenario, double sanitizedStop) {
-  static const mechsim::host::PluginRegistry plugins({fs::path(MECHSIM_BUILD_PLUGIN_DIR)});
-  mechsim::host::Scenario s = mechsim::host::loadScenario(fs::path(MECHSIM_SOURCE_DIR) / "scenarios" / scenario);
-  s.experiment.stop = mechsim::test::simulatedHorizon(s.experiment.stop, sanitizedStop);
-  mechsim::host::Diagram d = mechsim::host::Diagram::build(s, plugins);
+const mechsim::host::PluginRegistry& plugins() {
+  static const mechsim::host::PluginRegistry registry({fs::path(MECHSIM_BUILD_PLUGIN_DIR)});
+  return registry;
+}
+
+mechsim::host::Scenario load(const char* scenario) {
+  return mechsim::host::loadScenario(fs::path(MECHSIM_SOURCE_DIR) / "scenarios" / scenario);
+}
+
+Rows run(const mechsim::host::Scenario& s) {
+  mechsim::host::Diagram d = mechsim::host::Diagram::build(s, plugins());
   Rows rows;
   mechsim::host::runDiagram(d, rows);
   return rows;
+}
+
+// Runs a scenario file, its stop time cut to `stop` s under the sanitizers (test/horizon.hpp).
+Rows run(const char* scenario, double sanitizedStop) {
+  mechsim::host::Scenario s = load(scenario);
+  s.experiment.stop = mechsim::test::simulatedHorizon(s.experiment.stop, sanitizedStop);
+  return run(s);
 }
 
 TEST(Rrrur3Scenarios, TrocarTrackingStaysWithinTheSpecBounds) {
@@ -74,6 +89,42 @@ TEST(Rrrur3Scenarios, StaticHoldAgreesWithStatics) {
   ASSERT_GT(staticTorque, 0.1);  // the 0.5 N·m load moment is carried by the actuators
   for (const auto& row : r.rows())
     for (std::size_t k = 0; k < 6; ++k) EXPECT_LE(std::abs(row[tau[k]] - row[ff[k]]), 1e-6 * staticTorque);
+}
+
+// The model options are Booleans. The set `thesis` is `default` with thesis_z57 and
+// platform_cog_at_centre true (rrrur3.md §4.3): the same rows bit for bit as the options set one by
+// one; the options change the static torques (E17, E24); a number is refused naming the option, its
+// type and the value.
+TEST(Rrrur3Scenarios, ModelOptionsAreBooleans) {
+  auto hold = [](const std::vector<std::string>& overrides) {
+    mechsim::host::Scenario s = load("rrrur3_static_hold.yaml");
+    mechsim::host::applyStop(s, "0.01");
+    for (const std::string& o : overrides) mechsim::host::applyOverride(s, o);
+    return run(s);
+  };
+  const Rows byDefault = hold({});
+  const Rows options = hold({"id.thesis_z57=true", "id.platform_cog_at_centre=true", "plant.thesis_z57=true",
+                             "plant.platform_cog_at_centre=true", "id.fe_world_fixed=false"});
+  const Rows thesis = hold({"id.parameter_set=thesis", "plant.parameter_set=thesis"});
+  ASSERT_EQ(options.rows().size(), 11u);
+  EXPECT_EQ(options.rows(), thesis.rows());
+  const auto ff = byDefault.columns("id.feedforward.");
+  ASSERT_EQ(ff.size(), 6u);
+  double change = 0.0;
+  for (std::size_t k : ff) change = std::max(change, std::abs(options.rows().front()[k] - byDefault.rows().front()[k]));
+  EXPECT_GT(change, 1e-6);  // N.m; the lever and G5 move by millimetres under a 0.04 kg platform and 2 N
+
+  mechsim::host::Scenario wrong = load("rrrur3_static_hold.yaml");
+  mechsim::host::applyOverride(wrong, "id.thesis_z57=1");
+  try {
+    mechsim::host::Diagram::build(wrong, plugins());
+    FAIL() << "thesis_z57 = 1 was accepted";
+  } catch (const mechsim::host::HostError& e) {
+    EXPECT_NE(std::string(e.what()).find("--set id.thesis_z57=1: component 'id' (kind rrrur3.inverse_dynamics): "
+                                         "'thesis_z57' is Boolean, but '1' is neither true nor false"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

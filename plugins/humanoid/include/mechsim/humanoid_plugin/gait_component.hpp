@@ -4,6 +4,7 @@
 // stance flags and the step index at the component's time. Options: gait.mode R1/R0, gait.datum
 // A1/A2, gait.swing_x_reference, and gait.balanced (lateral sway whose pivot is searched at
 // initialisation so that the full-model ZMP stays centred in the stance sole, balance.hpp).
+#include <cstdint>
 #include <memory>
 
 #include "mechsim/humanoid/gait.hpp"
@@ -24,12 +25,16 @@ class GaitComponent final : public HumanoidComponent {
   void evaluateOutputs() override;
   void step(double, double) override {}  // outputs are a function of time only
 
-  // Enumerations as Float64 parameters (documented in their descriptions).
-  double mode_ = 0, datum_ = 0, swingReference_ = 0, firstSwing_ = 0, nSteps_ = 2, balanced_ = 0;
+  // Enumerations (item values 0, 1 in the order of their descriptions).
+  std::int64_t mode_ = 0, datum_ = 0, swingReference_ = 0, firstSwing_ = 0;
+  std::int64_t nSteps_ = 2;
+  bool balanced_ = false;
   humanoid::GaitParameters p_;
   std::unique_ptr<humanoid::Gait> gait_;
   FrameVariables pelvis_, foot_[2];
-  double stance_[2] = {0, 0}, step_ = 0, swayPivot_ = 0;
+  bool stance_[2] = {false, false};
+  std::int64_t step_ = 0;
+  double swayPivot_ = 0;
 };
 
 }  // namespace mechsim::humanoid_plugin

@@ -1,7 +1,8 @@
 #pragma once
 // HumanoidComponent: what every humanoid component shares: the model parameters (a named parameter
-// set plus the scalar keys of humanoid.md §6.6 as Float64 parameters) and the variable groups of a moving
-// frame (pose, twist, acceleration), so that gait, IK, inverse dynamics and plant name them alike.
+// set plus the scalar keys of humanoid.md §6.6 as Float64 parameters, the choices among them as
+// Enumerations) and the variable groups of a moving frame (pose, twist, acceleration), so that gait,
+// IK, inverse dynamics and plant name them alike.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -62,7 +63,8 @@ class HumanoidComponent : public sdk::ComponentBase {
  private:
   struct ModelKey {
     std::string name;
-    double value;
+    double value;        // a Float64 key
+    std::int64_t item;   // an Enumeration key (ik.foot_point, id.mode, id.tdot)
   };
   std::int64_t parameterSet_ = 0;
   std::vector<ModelKey> keys_;  // sized once in declareModelParameters: variables bind to its elements

@@ -5,6 +5,7 @@
 // physical mode, so that thesis-mode runs report where their ZMP goes — the ground wrench of each
 // foot about its sole point S, the ZMP (centre of pressure of the stance foot) and the weld flags.
 // Without a normal force there is no ZMP: zmp.defined = 0 and zmp.* is a finite stand-in (never NaN).
+#include <cstdint>
 #include <memory>
 
 #include "mechsim/humanoid/inverse_dynamics.hpp"
@@ -26,10 +27,10 @@ class InverseDynamicsComponent final : public HumanoidComponent {
   void evaluateOutputs() override;
   void step(double, double) override {}  // stateless
 
-  double method_ = 0, baseAcceleration_ = 0;
+  std::int64_t method_ = 0, baseAcceleration_ = 0;  // Enumerations
   FrameVariables pelvis_;
   JointVariables joints_;
-  double stance_[2] = {1, 0};
+  bool stance_[2] = {true, false};
   std::array<double, humanoid::kJoints> tau_{};
   std::array<double, 6> baseResidual_{};
   std::array<double, 12> wrench_{};  // per foot: n_S (3), f (3)

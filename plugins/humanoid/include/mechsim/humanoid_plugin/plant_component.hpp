@@ -13,6 +13,7 @@
 // enters the singularity (not again while the pelvis stays there). Outputs of the state and the torques (feedthrough: the
 // weld force is algebraic): the stance ground wrench about S, the ZMP (zmp.defined = 0 without a
 // normal force) and the weld flags.
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -42,7 +43,8 @@ class PlantComponent final : public HumanoidComponent {
   std::string zyzSingularWarning() const;  // why the ZYZ rates are NaN (humanoid.md §7)
   Eigen::VectorXd torques() const;
 
-  double rtol_ = 1e-7, atol_ = 1e-7, contactMode_ = 0, stepTime_ = 0.5, firstStance_ = 0;
+  double rtol_ = 1e-7, atol_ = 1e-7, stepTime_ = 0.5;
+  std::int64_t contactMode_ = 0, firstStance_ = 0;  // Enumerations
   double jacobianReuse_ = sdk::kPlantJacobianReuse;
   std::array<double, humanoid::kJoints> tau_{};
   FrameVariables initPelvis_;
@@ -52,7 +54,7 @@ class PlantComponent final : public HumanoidComponent {
   JointVariables joints_;
   std::array<double, 6> wrench_{};
   ContactMonitors monitors_;
-  double stance_[2] = {0, 0};
+  bool stance_[2] = {false, false};
   double residual_ = 0, normError_ = 0, energy_ = 0, impact_ = 0;
   bool zmpDefined_ = true;
   double initVelocityProjection_ = 0, initPositionProjection_ = 0;

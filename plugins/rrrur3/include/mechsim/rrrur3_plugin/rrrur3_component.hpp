@@ -1,7 +1,8 @@
 #pragma once
-// Shared base of the rrrur3 components: the model parameters as Float64 component parameters
-// (`parameter_set` first: 0 = default, 1 = thesis, host/README.md convention; then every
-// chain-wide parameter of models/rrrur3 by name, e.g. `h65`, `m1`, `g`, `thesis_z57`), the branch
+// Shared base of the rrrur3 components: the model parameters as component parameters
+// (`parameter_set` first, an Enumeration of the set names; then every chain-wide parameter of
+// models/rrrur3 by name as a Float64, e.g. `h65`, `m1`, `g`, and its options `thesis_z57`,
+// `platform_cog_at_centre`, `fe_world_fixed` as Booleans), the branch
 // codes `chain1.code` … `chain3.code`, and the task-space input ports `pose`, `velocity`,
 // `acceleration` (x, y, z in m; α, β, γ = φ, θ, ψ Z-Y-Z in rad, as trajectory.quintic).
 //
@@ -48,6 +49,7 @@ class Rrrur3Component : public sdk::ComponentBase {
   std::int64_t parameterSet_ = 0;
   std::vector<std::string> parameterNames_;
   std::vector<double> parameterValues_, defaultValues_;
+  std::array<bool, 3> options_{}, defaultOptions_{};
   std::array<std::int64_t, rrrur3::kChains> codes_{};
   std::array<double, 18> task_{};  // pose, velocity, acceleration
   std::array<double, 6> fe_{};

@@ -2,6 +2,8 @@
 // IDA's run counters (core::DaeStatistics) as local variables `solver.*` of a plant, so that a
 // scenario can record them per communication step and `mechsim run` prints them in its summary.
 // Declared by ComponentBase::declareSolverStatistics, refreshed by set() after every step.
+#include <cstdint>
+
 #include "mechsim/core/dae_integrator.hpp"
 
 namespace mechsim::sdk {
@@ -14,16 +16,17 @@ inline constexpr const char* kJacobianReuseDescription =
 // Throws InvalidInputError naming the parameter unless 0 <= value < 1.
 void requireJacobianReuse(const char* parameter, double value);
 
+// Counts, so Int64 variables.
 struct SolverStatistics {
-  double steps = 0;
-  double residualEvaluations = 0;
-  double jacobianResidualEvaluations = 0;
-  double jacobianEvaluations = 0;
-  double luFactorizations = 0;
-  double newtonIterations = 0;
-  double errorTestFailures = 0;
-  double convergenceFailures = 0;
-  double reinitializations = 0;
+  std::int64_t steps = 0;
+  std::int64_t residualEvaluations = 0;
+  std::int64_t jacobianResidualEvaluations = 0;
+  std::int64_t jacobianEvaluations = 0;
+  std::int64_t luFactorizations = 0;
+  std::int64_t newtonIterations = 0;
+  std::int64_t errorTestFailures = 0;
+  std::int64_t convergenceFailures = 0;
+  std::int64_t reinitializations = 0;
 
   void set(const core::DaeStatistics& s);
 };
