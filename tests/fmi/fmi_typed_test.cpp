@@ -65,7 +65,14 @@ class TypedFmu : public ::testing::TestWithParam<int> {
 };
 
 TEST_P(TypedFmu, StringAndEnumerationValuesRoundTrip) {
-  const auto fmu = imported(scratchDir(), "--set label=exported --set mode=fast");
+  const fs::path dir = scratchDir();
+  const auto exported = imported(dir, "--set label=exported --set mode=fast");
+  // The exported start values are the FMU's own.
+  start(*exported);
+  EXPECT_EQ(text(*exported, "label_out"), "exported");
+  EXPECT_EQ(integer(*exported, "mode_out"), 1);
+
+  const auto fmu = importFmu(dir / "typed.fmu", "t").component;
   Component& c = *fmu;
   // The variable table from modelDescription.xml: types, items and the exported start values.
   const VariableInfo& mode = variable(c, "mode");
@@ -79,9 +86,6 @@ TEST_P(TypedFmu, StringAndEnumerationValuesRoundTrip) {
   ASSERT_EQ(variable(c, "label").type, VariableType::string);
   EXPECT_EQ(std::get<std::string>(variable(c, "label").start), "exported");
   EXPECT_EQ(variable(c, "mode_out").type, VariableType::enumeration);
-
-  EXPECT_EQ(text(c, "label"), "exported");
-  EXPECT_EQ(integer(c, "mode"), 1);
   // Values with spaces, commas, quotes, XML metacharacters and UTF-8 pass unchanged.
   const char* label = "two words, \"quoted\" <&> \xc3\xa4\xc3\xb6";
   ASSERT_EQ(setText(c, "label", label), Status::ok) << c.lastMessage();

@@ -87,7 +87,7 @@ TEST(HumanoidComponents, ChainReproducesTheModelInThesisMode) {
 
 TEST(HumanoidComponents, WeldedBaseAccelerationEqualsTheGaitsOwn) {
   // The gait keeps the stance foot fixed, so the pelvis acceleration that welds it (from the joint
-  // accelerations) is the gait's own: the torques must agree with id.base_acceleration = 0.
+  // accelerations) is the gait's own: the torques must agree with id.base_acceleration = input.
   for (double t : {0.1, 0.37, 0.62}) {
     Chain input, welded;
     ASSERT_EQ(set(welded.id, "id.base_acceleration", 1), Status::ok);

@@ -1,8 +1,8 @@
 #pragma once
-// The control law of scenarios/humanoid_walk.yaml in C++: the balanced gait (gait.balanced = 1)
+// The control law of scenarios/humanoid_walk.yaml in C++: the balanced gait (gait.balanced = true)
 // through the leg IK gives the reference, a joint-space PD with feedforward (controller.pd22)
 // commands the joint accelerations, and physical-mode RNEA with the weld-consistent pelvis
-// acceleration (id.base_acceleration = 1) turns them into the 22 torques on a given state.
+// acceleration (id.base_acceleration = stance_weld) turns them into the 22 torques on a given state.
 #include "mechsim/humanoid/balance.hpp"
 #include "mechsim/humanoid/inverse_dynamics.hpp"
 #include "mechsim/humanoid/stance_weld.hpp"
