@@ -1,13 +1,18 @@
 // Round trip: every component kind of a shipped scenario is exported as an FMU (FMI 3.0 or 2.0) by
 // `mechsim export-fmu`, and the scenario is run again with every component replaced by its FMU
-// (`kind: fmu`, fmu_scenario.hpp); the CSV must be bit-identical to the native run's.
+// (`kind: fmu`, fmu_scenario.hpp); the CSV must be bit-identical to the native run's. And every
+// in-tree kind, in a scenario or not, imports again with its variables and steps as the native one.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <tuple>
+#include <vector>
 
 #include "fmi_import_support.hpp"
+#include "mechsim/fmi/import/imported_fmu.hpp"
 #include "fmu_scenario.hpp"
 #include "mechsim/test/horizon.hpp"
 
@@ -70,6 +75,52 @@ TEST_P(RoundTrip, EveryComponentAsItsFmuGivesABitIdenticalCsv) {
   const std::size_t rows = static_cast<std::size_t>(std::count(a.begin(), a.end(), '\n'));
   EXPECT_EQ(rows, 2 + static_cast<std::size_t>(std::llround(std::stod(stop) / s.experiment.step)));  // header, t0
   EXPECT_TRUE(a == b) << "first difference: " << firstDifference(a, b);
+}
+
+// Name -> (type, causality) of the parameters, inputs and outputs.
+std::map<std::string, std::pair<VariableType, Causality>> interfaceOf(const Component& c) {
+  std::map<std::string, std::pair<VariableType, Causality>> vars;
+  for (const auto& v : c.info().variables)
+    if (v.causality != Causality::local) vars[v.name] = {v.type, v.causality};
+  return vars;
+}
+
+// Float64 outputs after initialization and one 1 ms step from the start values (the status if a
+// call fails: a kind that needs inputs fails the same way as its FMU).
+std::string firstStep(Component& c) {
+  std::ostringstream os;
+  os.precision(17);
+  Status s = c.enterInitialization(1e-8, 0.0, 1.0);
+  if (succeeded(s)) s = c.exitInitialization();
+  if (succeeded(s)) s = c.doStep(0.0, 1e-3);
+  if (!succeeded(s)) return std::string("failed: ") + toString(s);
+  for (const auto& v : c.info().variables) {
+    if (v.causality != Causality::output || v.type != VariableType::float64) continue;
+    double x = 0.0;
+    if (!succeeded(c.getReal(&v.valueRef, 1, &x))) return "getReal(" + v.name + ") failed";
+    os << v.name << '=' << x << ' ';
+  }
+  return os.str();
+}
+
+TEST(RoundTripEveryKind, ImportsWithTheNativeVariablesAndStepsAsTheNativeKind) {
+  const fs::path dir = scratchDir();
+  ASSERT_FALSE(plugins().kindNames().empty());
+  // Both versions in the Release build; FMI 3.0 under the sanitizers, where an export takes seconds.
+  const std::vector<int> versions = mechsim::test::kSanitizedBuild ? std::vector<int>{3} : std::vector<int>{3, 2};
+  for (const std::string& kind : plugins().kindNames())
+    for (int version : versions) {
+      const fs::path file = dir / (kind + "_fmi" + std::to_string(version) + ".fmu");
+      const CommandResult r =
+          runMechsim("export-fmu " + kind + " --fmi-version " + std::to_string(version) + " -o '" + file.string() + "'");
+      ASSERT_EQ(r.exitCode, 0) << kind << ": " << r.output;
+      const fmi::ImportedFmu fmu = fmi::importFmu(file, "x");
+      const std::shared_ptr<Component> native = plugins().createComponent(kind);
+      EXPECT_EQ(interfaceOf(*fmu.component), interfaceOf(*native)) << kind << " FMI " << version;
+      EXPECT_EQ(firstStep(*fmu.component), firstStep(*native)) << kind << " FMI " << version;
+      fmu.component->terminate();
+      native->terminate();
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Fmi, RoundTrip,
