@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <sstream>
 
@@ -33,6 +34,17 @@ Stimulus startInputs(const ComponentInfo& info) {
   return s;
 }
 
+namespace {
+
+// FNV-1a over the bytes, cut to the 53 bits a double holds exactly.
+double fingerprint(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (unsigned char byte : text) h = (h ^ byte) * 1099511628211ULL;
+  return static_cast<double>(h >> 11);
+}
+
+}  // namespace
+
 std::string readNumbers(Component& c, const std::vector<ValueRef>& refs, std::vector<double>& values,
                         std::string* warning) {
   values.assign(refs.size(), 0.0);
@@ -53,6 +65,7 @@ std::string readNumbers(Component& c, const std::vector<ValueRef>& refs, std::ve
     if (s == Status::warning && warning) *warning += (warning->empty() ? "" : "; ") + c.lastMessage();
     if (const std::int64_t* n = std::get_if<std::int64_t>(&value)) values[k] = static_cast<double>(*n);
     if (const bool* b = std::get_if<bool>(&value)) values[k] = *b ? 1.0 : 0.0;
+    if (const std::string* text = std::get_if<std::string>(&value)) values[k] = fingerprint(*text);
   }
   std::vector<double> row(reals.size());
   const Status s = c.getReal(reals.data(), reals.size(), row.data());

@@ -25,7 +25,8 @@ struct Stimulus {
 // Every Float64 input at its start value.
 Stimulus startInputs(const ComponentInfo& info);
 // Reads `refs` into `values` through the get call of each one's type, as numbers: Int64 and
-// Enumeration values, Boolean 0/1, String 0 (the kit compares no text). "" or the call that failed.
+// Enumeration values, Boolean 0/1, a String as a 53-bit fingerprint of its text (FNV-1a), so that
+// the kit's bit-for-bit comparisons see a String that differs. "" or the call that failed.
 // A read that warns (an output read while undefined, sdk::ComponentBase::explainUndefined) adds its
 // message to *warning when given.
 std::string readNumbers(Component& c, const std::vector<ValueRef>& refs, std::vector<double>& values,
