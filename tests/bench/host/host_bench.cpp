@@ -6,8 +6,9 @@
 //    1 and on 2 threads in every iteration; reports both times, their ratio (aim >= 1.6 from tens of
 //    microseconds per step up), the fraction of steps the master ran on 2 threads, and `always2`,
 //    the ratio when every step runs on 2 threads (RunOptions::adaptive = false): the step pool's
-//    speed-up without the master's choice. W = 30 (0.1 us) is too small to gain: there `speedup`
-//    shows that the master does not lose by having 2 threads, and `always2` what it would lose.
+//    speed-up without the master's choice. W = 30 (0.1 us) is the smallest step: with batches of
+//    thousands of such steps per hand-over it can still gain; `speedup` shows at least that the
+//    master does not lose by having 2 threads.
 //  - TwoLoopsSpeedup/W: the same with two closed loops (busy "plant" -> feedthrough gain -> plant),
 //    the shape of two control loops side by side, with their exchange in each step.
 #include <benchmark/benchmark.h>

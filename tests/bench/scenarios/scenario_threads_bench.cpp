@@ -1,6 +1,6 @@
 // Two threads on shipped scenarios over their full horizon (5 s and 10 s at 1 ms: 5000 and 10 000
 // communication steps, what a user runs). Every iteration runs the scenario on one thread, on two
-// (RunOptions default: the master decides per step whether the second thread pays) and once more on
+// (RunOptions default: the master decides per batch of steps whether the second thread pays) and once more on
 // one thread with component timing, and reports:
 //   t1_s, t2_s   wall time of the untimed runs;
 //   speedup      t1_s / t2_s;
