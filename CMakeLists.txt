@@ -12,6 +12,7 @@ endif()
 option(MECHSIM_WERROR "Treat warnings in project code as errors" OFF)
 option(MECHSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(MECHSIM_TSAN "Build with ThreadSanitizer (for the host's multi-threaded tests)" OFF)
+option(MECHSIM_FUZZ "Build the libFuzzer programs of tests/fuzz (clang; with MECHSIM_SANITIZE)" OFF)
 option(MECHSIM_BUILD_TESTS "Build the test suites" ON)
 option(MECHSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 set(MECHSIM_ANCHORS_PREFIX "" CACHE PATH
@@ -42,6 +43,14 @@ endif()
 if(MECHSIM_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+endif()
+if(MECHSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MECHSIM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage feedback for libFuzzer in every library the fuzz targets link; the targets add the
+  # libFuzzer driver itself (tests/fuzz).
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Plugins land in one folder so the host finds them without configuration.

@@ -10,6 +10,7 @@ packages=(
   libzip-dev libtinyxml2-dev   # FMU archives and modelDescription.xml
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox              # `mechsim plot`
+  clang libclang-rt-14-dev # libFuzzer and its sanitizer runtimes (scripts/fuzz.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds mechsim and runs the whole test suite twice: a Release build with warnings as errors, then
 # an AddressSanitizer + UndefinedBehaviorSanitizer build; then a ThreadSanitizer build of the host
-# and its multi-threaded tests. Installs missing Debian packages first.
+# and its multi-threaded tests; then fuzzes the readers of scenario files and modelDescription.xml for
+# a minute each. Installs missing Debian packages first.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 jobs=${MECHSIM_JOBS:-2}
@@ -31,4 +32,6 @@ TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
   ctest --test-dir "$root/build-tsan" -j"$jobs" --output-on-failure --timeout 1800 \
   -R "^(BlocksDemo|Cli|CsvWriter|Island|Master|Plot|Plugin|Scenario|StepPool|ThreadChoice|TwoRus6Loops|Rus6Scenario)" \
   -E "CrashOrHang|SurvivesPluginsThatCrash"
+echo "== libFuzzer runs of the scenario and modelDescription.xml readers (ASan + UBSan)" >&2
+"$root/scripts/fuzz.sh"
 echo "== all tests passed" >&2

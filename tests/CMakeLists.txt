@@ -22,7 +22,7 @@ function(mechsim_add_gtest)
 endfunction()
 
 add_subdirectory(support)
-foreach(suite unit validation conformance host fmi docs)
+foreach(suite unit validation conformance host fmi docs fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

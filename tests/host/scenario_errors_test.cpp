@@ -313,6 +313,18 @@ TEST(ScenarioErrors, ValueOfTheWrongType) {
 // Stricter than yaml-cpp: one document, no duplicate key at any level (yaml-cpp keeps the first),
 // no quoted value left open (yaml-cpp closes it at the end), and a time grid whose every
 // t_k = start + k step is a distinct double with k exact.
+// A key whose value, with its aliases expanded, holds 10^10 scalars.
+std::string billionValues() {
+  std::string yaml = "x0: &a0 [v, v, v, v, v, v, v, v, v, v]\n";
+  for (int i = 1; i < 10; ++i) {
+    const std::string prev = "*a" + std::to_string(i - 1);
+    yaml += "x" + std::to_string(i) + ": &a" + std::to_string(i) + " [" + prev;
+    for (int k = 1; k < 10; ++k) yaml += ", " + prev;
+    yaml += "]\n";
+  }
+  return yaml;
+}
+
 TEST(ScenarioErrors, StrictReader) {
   const std::string one = "components:\n  - {name: a, kind: fixture.source}\n";
   const struct {
@@ -323,7 +335,14 @@ TEST(ScenarioErrors, StrictReader) {
        ":3: duplicate key 'kind' (first at line 3)"},
       {kExperiment + "components:\n  - name: a\n    kind: fixture.source\n    parameters: {slope: 1, slope: 2}\n",
        ":5: duplicate key 'slope' (first at line 5)"},
-      {kExperiment + one + "---\n" + kExperiment + one, ":5: a second YAML document (after '---')"},
+      {kExperiment + one + "---\n" + kExperiment + one, ":4: a second YAML document starts here"},
+      // yaml-cpp 0.7 alone would loop for ever on a stray ',' (at the start, or after a block).
+      {", " + kExperiment + one, ":1: YAML syntax error: no value can start with ','"},
+      {"- a\n, b\n", ":2: YAML syntax error: no value can start with ','"},
+      // Nesting that would overflow a recursive parser's stack.
+      {"components: " + std::string(100000, '[') + "\n", ":1: values nested more than 64 levels deep"},
+      // Aliases of aliases: 10^10 values once expanded, in a text of 300 bytes.
+      {billionValues() + kExperiment + one, ": more than 1000000 values once aliases are expanded"},
       {kExperiment + one + "output: 'results.csv\n", ":4: quoted value without its closing ' before the end of the file"},
       {kExperiment + one + "output: \"results.csv\n", ":4: quoted value without its closing \" before the end of the file"},
       {"experiment: {start: 0, stop: 1e30, step: 1}\n" + one,
