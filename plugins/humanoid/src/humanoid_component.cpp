@@ -110,22 +110,21 @@ void HumanoidComponent::declareModelParameters() {
   for (const KeySpec& k : kKeys) keys_.push_back({k.name, k.get(defaults), static_cast<std::int64_t>(k.get(defaults))});
   for (std::size_t i = 0; i < keys_.size(); ++i) {
     const KeySpec& k = kKeys[i];
-    if (k.items.empty()) addParameter(k.name, &keys_[i].value, k.unit, k.description);
-    else asEnumeration(addParameter(k.name, &keys_[i].item, k.description), k.items);
+    if (k.items.empty()) keys_[i].ref = addParameter(k.name, &keys_[i].value, k.unit, k.description);
+    else keys_[i].ref = asEnumeration(addParameter(k.name, &keys_[i].item, k.description), k.items);
   }
 }
 
 HumanoidParameters HumanoidComponent::modelParameters() const {
+  // A key the user set overrides the chosen set, whatever its value (from_set asks for the set's);
+  // mass.total first, so that explicit keys win over its scaling (humanoid.md §6.6).
   HumanoidParameters p = parameterSet(static_cast<int>(parameterSet_));
-  const HumanoidParameters base = p;
-  // mass.total first: explicit keys win over its scaling (humanoid.md §6.6).
   auto value = [&](std::size_t i) { return kKeys[i].items.empty() ? keys_[i].value : static_cast<double>(keys_[i].item); };
+  auto overrides = [&](std::size_t i) { return isExplicitlySet(keys_[i].ref) && value(i) != kFromSet; };
   for (std::size_t i = 0; i < keys_.size(); ++i)
-    if (keys_[i].name == "mass.total" && value(i) != kKeys[i].get(base)) p.set(keys_[i].name, value(i));
-  for (std::size_t i = 0; i < keys_.size(); ++i) {
-    if (keys_[i].name == "mass.total" || value(i) == kKeys[i].get(base)) continue;
-    p.set(keys_[i].name, value(i));
-  }
+    if (keys_[i].name == "mass.total" && overrides(i)) p.set(keys_[i].name, value(i));
+  for (std::size_t i = 0; i < keys_.size(); ++i)
+    if (keys_[i].name != "mass.total" && overrides(i)) p.set(keys_[i].name, value(i));
   return p;
 }
 

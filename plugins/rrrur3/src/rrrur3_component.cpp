@@ -49,15 +49,17 @@ void Rrrur3Component::declareModelParameters() {
   const rrrur3::Parameters defaults = rrrur3::Parameters::named("default");
   parameterNames_ = kModelParameters;
   parameterValues_.resize(parameterNames_.size());  // sized once: variables bind to its elements
-  defaultValues_.resize(parameterNames_.size());
   for (std::size_t k = 0; k < parameterNames_.size(); ++k) {
-    parameterValues_[k] = defaultValues_[k] = defaults.get(parameterNames_[k]);
-    addParameter(parameterNames_[k], &parameterValues_[k], unitOf(parameterNames_[k]),
-                 "rrrur3 model parameter (docs/mechanisms/rrrur3.md §4), all chains");
+    parameterValues_[k] = defaults.get(parameterNames_[k]);
+    parameterRefs_.push_back(addParameter(parameterNames_[k], &parameterValues_[k], unitOf(parameterNames_[k]),
+                                          "rrrur3 model parameter (docs/mechanisms/rrrur3.md §4), all chains; "
+                                          "overrides the chosen set when set"));
   }
   for (std::size_t k = 0; k < options_.size(); ++k) {
-    options_[k] = defaultOptions_[k] = defaults.get(kModelOptions[k]) != 0.0;
-    addParameter(kModelOptions[k], &options_[k], "rrrur3 model option (docs/mechanisms/rrrur3.md §4.2), all chains");
+    options_[k] = defaults.get(kModelOptions[k]) != 0.0;
+    optionRefs_[k] = addParameter(kModelOptions[k], &options_[k],
+                                  "rrrur3 model option (docs/mechanisms/rrrur3.md §4.2), all chains; "
+                                  "overrides the chosen set when set");
   }
 }
 
@@ -92,9 +94,9 @@ void Rrrur3Component::buildModel() {
   // parameter_set is an Enumeration of the set names: setInt64 admits only its items.
   rrrur3::Parameters p = rrrur3::Parameters::named(rrrur3::Parameters::setNames()[static_cast<std::size_t>(parameterSet_)]);
   for (std::size_t k = 0; k < parameterNames_.size(); ++k)
-    if (parameterValues_[k] != defaultValues_[k]) p.set(parameterNames_[k], parameterValues_[k]);
+    if (isExplicitlySet(parameterRefs_[k])) p.set(parameterNames_[k], parameterValues_[k]);
   for (std::size_t k = 0; k < options_.size(); ++k)
-    if (options_[k] != defaultOptions_[k]) p.set(kModelOptions[k], options_[k] ? 1.0 : 0.0);
+    if (isExplicitlySet(optionRefs_[k])) p.set(kModelOptions[k], options_[k] ? 1.0 : 0.0);
   for (int i = 0; i < rrrur3::kChains; ++i)
     if (!(codes_[i] >= 0 && codes_[i] <= 7))
       throw core::InvalidInputError("parameter 'chain" + std::to_string(i + 1) + ".code' must be 0..7");

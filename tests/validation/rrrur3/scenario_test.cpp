@@ -114,6 +114,14 @@ TEST(Rrrur3Scenarios, ModelOptionsAreBooleans) {
   for (std::size_t k : ff) change = std::max(change, std::abs(options.rows().front()[k] - byDefault.rows().front()[k]));
   EXPECT_GT(change, 1e-6);  // N.m; the lever and G5 move by millimetres under a 0.04 kg platform and 2 N
 
+  // A value given in the scenario overrides the chosen set even when it equals the default set's:
+  // the thesis set with platform_cog_at_centre false is the default set with thesis_z57 true.
+  const Rows thesisOffCentre = hold({"id.parameter_set=thesis", "plant.parameter_set=thesis",
+                                     "id.platform_cog_at_centre=false", "plant.platform_cog_at_centre=false"});
+  const Rows z57Only = hold({"id.thesis_z57=true", "plant.thesis_z57=true"});
+  EXPECT_EQ(thesisOffCentre.rows(), z57Only.rows());
+  EXPECT_NE(thesisOffCentre.rows(), thesis.rows());
+
   mechsim::host::Scenario wrong = load("rrrur3_static_hold.yaml");
   mechsim::host::applyOverride(wrong, "id.thesis_z57=1");
   try {

@@ -65,6 +65,7 @@ class HumanoidComponent : public sdk::ComponentBase {
     std::string name;
     double value;        // a Float64 key
     std::int64_t item;   // an Enumeration key (ik.foot_point, id.mode, id.tdot)
+    ValueRef ref = 0;    // of value or item
   };
   std::int64_t parameterSet_ = 0;
   std::vector<ModelKey> keys_;  // sized once in declareModelParameters: variables bind to its elements

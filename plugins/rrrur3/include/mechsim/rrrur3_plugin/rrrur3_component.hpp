@@ -6,7 +6,8 @@
 // codes `chain1.code` … `chain3.code`, and the task-space input ports `pose`, `velocity`,
 // `acceleration` (x, y, z in m; α, β, γ = φ, θ, ψ Z-Y-Z in rad, as trajectory.quintic).
 //
-// A parameter left equal to its value in the `default` set takes the selected set's value.
+// A parameter or option the user set overrides the chosen set, even with the `default` set's value
+// (its start value); one never set takes the chosen set's value.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -48,8 +49,10 @@ class Rrrur3Component : public sdk::ComponentBase {
  private:
   std::int64_t parameterSet_ = 0;
   std::vector<std::string> parameterNames_;
-  std::vector<double> parameterValues_, defaultValues_;
-  std::array<bool, 3> options_{}, defaultOptions_{};
+  std::vector<double> parameterValues_;
+  std::vector<ValueRef> parameterRefs_;  // of parameterValues_
+  std::array<bool, 3> options_{};
+  std::array<ValueRef, 3> optionRefs_{};
   std::array<std::int64_t, rrrur3::kChains> codes_{};
   std::array<double, 18> task_{};  // pose, velocity, acceleration
   std::array<double, 6> fe_{};
