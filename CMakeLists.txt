@@ -66,9 +66,11 @@ add_subdirectory(models)
 add_subdirectory(plugins)
 add_subdirectory(host)
 add_subdirectory(fmi)
-# What scripts/demo.sh builds: the command-line program and the in-tree plugins, no tests or benchmarks.
+# The command-line program with every in-tree plugin and the FMU binaries, no tests or benchmarks.
 add_custom_target(mechsim_runtime DEPENDS mechsim mechsim_plugin_rus6 mechsim_plugin_rrrur3
-                                          mechsim_plugin_humanoid mechsim_plugin_blocks)
+                                          mechsim_plugin_humanoid mechsim_plugin_blocks mechsim_fmu3 mechsim_fmu2)
+# What scripts/demo.sh builds: only what its scenario (rus6_tracking.yaml) loads.
+add_custom_target(mechsim_demo DEPENDS mechsim mechsim_plugin_rus6 mechsim_plugin_blocks)
 if(MECHSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

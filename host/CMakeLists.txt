@@ -24,8 +24,8 @@ add_executable(mechsim
   cli/main.cpp cli/arguments.cpp cli/plugin_options.cpp cli/progress_bar.cpp
   cli/run_command.cpp cli/warning_log.cpp cli/list_command.cpp cli/describe_command.cpp cli/plot_command.cpp cli/export_fmu_command.cpp)
 target_link_libraries(mechsim PRIVATE mechsim::host mechsim_fmi_export mechsim_warnings)
-# export-fmu copies the generic FMU binaries (fmi/) from the build.
-add_dependencies(mechsim mechsim_fmu3 mechsim_fmu2)
+# export-fmu copies the generic FMU binaries (fmi/) from the build; they are built with everything
+# (and mechsim_runtime), not with the `mechsim` target alone, so the demo does not wait for them.
 target_compile_definitions(mechsim PRIVATE MECHSIM_FMU_BINARY_DIR="${MECHSIM_FMU_BINARY_DIR}")
 
 # The conformance kit (mechsim::conformance, mechsim::conformance_fmu) is defined under tests/, which is configured after

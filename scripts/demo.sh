@@ -4,9 +4,12 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 jobs=${MECHSIM_JOBS:-2}
 scenario=${1:-$root/scenarios/rus6_tracking.yaml}
+# The main demo needs only the CLI, rus6 and the blocks; another scenario may load any plugin.
+target=mechsim_runtime
+[[ $# -eq 0 ]] && target=mechsim_demo
 "$root/scripts/setup-debian.sh"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
-cmake --build "$root/build" --target mechsim_runtime -j"$jobs"  # the CLI and the plugins only
+cmake --build "$root/build" --target "$target" -j"$jobs"  # no tests or benchmarks
 mkdir -p "$root/out"
 results="$root/out/$(basename "${scenario%.yaml}").csv"
 "$root/build/bin/mechsim" run "$scenario" -o "$results"

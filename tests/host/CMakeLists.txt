@@ -15,7 +15,7 @@ if(TARGET mechsim_plugin_blocks AND TARGET mechsim_plugin_rus6)
   list(APPEND sources rus6_loops_test.cpp)
 endif()
 mechsim_add_gtest(NAME host_tests SOURCES ${sources} LINK mechsim::host)
-add_dependencies(host_tests mechsim_host_fixtures mechsim)
+add_dependencies(host_tests mechsim_host_fixtures mechsim mechsim_fmu3 mechsim_fmu2)  # the CLI tests export FMUs
 if(TARGET mechsim_plugin_blocks)
   add_dependencies(host_tests mechsim_plugin_blocks)
 endif()

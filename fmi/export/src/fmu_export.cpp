@@ -101,7 +101,9 @@ ExportResult exportFmu(const host::PluginRegistry& plugins, const ExportOptions&
 
   const fs::path binary = o.binaryFolder / ("libmechsim_fmu" + std::to_string(o.fmiVersion) + ".so");
   std::error_code ec;
-  if (!fs::is_regular_file(binary, ec)) throw ExportError("FMU binary '" + binary.string() + "' not found");
+  if (!fs::is_regular_file(binary, ec)) throw ExportError("FMU binary '" + binary.string() + "' not found (a build of the `mechsim` target alone, as "
+                      "scripts/demo.sh makes, leaves it out: build `mechsim_fmu" + std::to_string(o.fmiVersion) +
+                      "` or everything)");
   PluginBundle bundle;
   try {
     bundle = collectBundle(plugin.file());
