@@ -30,242 +30,83 @@ std::string errorOf(const std::string& yaml, std::string& file) {
 
 const std::string kExperiment = "experiment: {start: 0, stop: 1, step: 0.25}\n";
 
-TEST(ScenarioErrors, MissingKey) {
-  std::string file;
-  const std::string e = errorOf(
-      "experiment:\n"
-      "  start: 0\n"
-      "  stop: 1\n"
-      "components:\n"
-      "  - {name: a, kind: fixture.source}\n",
-      file);
-  EXPECT_THAT(e, HasSubstr(file + ":2: experiment: missing key 'step'"));
-}
-
-TEST(ScenarioErrors, MissingComponentKind) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - name: a\n"
-                                    "    parameters: {slope: 2}\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":3: component 'a': missing key 'kind'"));
-}
-
-TEST(ScenarioErrors, UnknownKind) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - {name: a, kind: fixture.source}\n"
-                                    "  - {name: b, kind: fixture.nope}\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":4: component 'b': unknown component kind 'fixture.nope'"));
-  EXPECT_THAT(e, HasSubstr("known kinds: fixture.source, fixture.gain"));
-}
-
-TEST(ScenarioErrors, UnknownVariableInConnection) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - {name: src, kind: fixture.source}\n"
-                                    "  - {name: g, kind: fixture.gain}\n"
-                                    "connections:\n"
-                                    "  - src.y0 -> g.u0\n"
-                                    "  - src.y1 -> g.nope\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":7: connection 'src.y1 -> g.nope': component 'g' (kind fixture.gain) has no "
-                                  "variable or port 'nope' (ports: in, out; inputs: u0, u1; outputs: y0, y1)"));
-}
-
-TEST(ScenarioErrors, UnknownComponentInConnection) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - {name: src, kind: fixture.source}\n"
-                                    "connections:\n"
-                                    "  - src.y0 -> nobody.u\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":5: connection 'src.y0 -> nobody.u': no component 'nobody' (components: src)"));
-}
-
-TEST(ScenarioErrors, PortWidthMismatch) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - {name: src, kind: fixture.source}\n"
-                                    "  - {name: i, kind: fixture.integrator}\n"
-                                    "connections:\n"
-                                    "  - src.out -> i.in\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":6: connection 'src.out -> i.in': width mismatch: 'src.out' has 2 element(s), "
-                                  "'i.in' has 1"));
-}
-
-TEST(ScenarioErrors, ConnectionMustRunFromOutputToInput) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - {name: g, kind: fixture.gain}\n"
-                                    "  - {name: i, kind: fixture.integrator}\n"
-                                    "connections:\n"
-                                    "  - g.u0 -> i.u\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":6: connection 'g.u0 -> i.u': 'g.u0' is an input; a connection must start at "
-                                  "an output"));
-}
-
-TEST(ScenarioErrors, InputConnectedTwice) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - {name: src, kind: fixture.source}\n"
-                                    "  - {name: i, kind: fixture.integrator}\n"
-                                    "connections:\n"
-                                    "  - src.y0 -> i.u\n"
-                                    "  - src.y1 -> i.u\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":7: connection 'src.y1 -> i.u': input 'i.u' is already connected at " + file + ":6"));
-}
-
-TEST(ScenarioErrors, DuplicateComponentName) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - name: a\n"
-                                    "    kind: fixture.source\n"
-                                    "  - name: a\n"
-                                    "    kind: fixture.gain\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":5: duplicate component name 'a' (first defined at " + file + ":3)"));
-}
-
-TEST(ScenarioErrors, FeedthroughCycleIsNamed) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - {name: g1, kind: fixture.gain}\n"
-                                    "  - {name: g2, kind: fixture.gain}\n"
-                                    "connections:\n"
-                                    "  - g1.out -> g2.in\n"
-                                    "  - g2.out -> g1.in\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr("algebraic loop: direct-feedthrough cycle"));
-  // The cycle may be reported from any of its elements; each hop must appear in signal direction.
-  for (const char* hop : {"g1.y0 -> g2.u0", "g2.u0 -> g2.y0", "g2.y0 -> g1.u0", "g1.u0 -> g1.y0"})
-    EXPECT_THAT(e, HasSubstr(hop));
-  EXPECT_THAT(e, HasSubstr(file + ":6"));
-  EXPECT_THAT(e, HasSubstr(file + ":7"));
-}
-
-TEST(ScenarioErrors, NonPositiveStep) {
-  std::string file;
-  const std::string e = errorOf(
-      "experiment:\n"
-      "  stop: 1\n"
-      "  step: 0\n"
-      "components:\n"
-      "  - {name: a, kind: fixture.source}\n",
-      file);
-  EXPECT_THAT(e, HasSubstr(file + ":3: experiment.step must be > 0, got 0"));
-}
-
-TEST(ScenarioErrors, StepThatDoesNotDivideTheSpan) {
-  std::string file;
-  const std::string e = errorOf(
-      "experiment:\n"
-      "  stop: 1\n"
-      "  step: 0.3\n"
-      "components:\n"
-      "  - {name: a, kind: fixture.source}\n",
-      file);
-  EXPECT_THAT(e, HasSubstr(file + ":3: experiment: stop - start = 1 s is not a whole number of steps of 0.29999"));
-}
-
-TEST(ScenarioErrors, BadYamlSyntax) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - {name: a, kind: fixture.source\n"
-                                    "connections: []\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":"));
-  EXPECT_THAT(e, HasSubstr("YAML syntax error"));
-}
-
-TEST(ScenarioErrors, MisspeltKeyIsNotIgnored) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - {name: a, kind: fixture.source}\n"
-                                    "recrod: [a.y0]\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":4: scenario: unknown key 'recrod'"));
-}
-
-TEST(ScenarioErrors, UnknownParameter) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - name: a\n"
-                                    "    kind: fixture.source\n"
-                                    "    parameters:\n"
-                                    "      slope: 2\n"
-                                    "      slop: 3\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":7: component 'a' (kind fixture.source): no parameter 'slop' (parameters: slope, "
-                                  "phase)"));
-}
-
-TEST(ScenarioErrors, OutputIsNoParameter) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - {name: a, kind: fixture.source, parameters: {y0: 1}}\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":3: component 'a' (kind fixture.source): 'y0' is an output"));
-}
-
-TEST(ScenarioErrors, DegreesOnlyForAngles) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - {name: a, kind: fixture.source, parameters: {slope_deg: 1}}\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":3: component 'a' (kind fixture.source): 'slope_deg' converts degrees to "
-                                  "radians, but 'slope' has unit '1'"));
-}
-
-TEST(ScenarioErrors, UnknownRecordedVariable) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - {name: a, kind: fixture.source}\n"
-                                    "record:\n"
-                                    "  - a.y0\n"
-                                    "  - a.y9\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":6: record 'a.y9': component 'a' (kind fixture.source) has no variable or port"));
-}
-
-TEST(ScenarioErrors, UnknownParameterSet) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - name: s\n"
-                                    "    kind: fixture.sets\n"
-                                    "    parameter_set: thesys\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":5: component 's' (kind fixture.sets): unknown parameter set 'thesys' (sets: "
-                                  "default, thesis)"));
-}
-
-TEST(ScenarioErrors, ParameterSetForKindWithoutOne) {
-  std::string file;
-  const std::string e = errorOf(kExperiment +
-                                    "components:\n"
-                                    "  - {name: g, kind: fixture.gain, parameter_set: thesis}\n",
-                                file);
-  EXPECT_THAT(e, HasSubstr(file + ":3: component 'g' (kind fixture.gain): this kind has no 'parameter_set' parameter"));
+// Each row: what is wrong, the scenario text, and what its message must contain, where `@` stands for
+// the file's path (a message names file:line, and a second place where there is one).
+TEST(ScenarioErrors, EachMistakeIsNamedWithItsLine) {
+  const std::string source = "  - {name: src, kind: fixture.source}\n";
+  const struct {
+    const char* what;
+    std::string yaml;
+    std::vector<std::string> messages;
+  } cases[] = {
+      {"missing key", "experiment:\n  start: 0\n  stop: 1\ncomponents:\n  - {name: a, kind: fixture.source}\n",
+       {"@:2: experiment: missing key 'step'"}},
+      {"missing kind", kExperiment + "components:\n  - name: a\n    parameters: {slope: 2}\n",
+       {"@:3: component 'a': missing key 'kind'"}},
+      {"unknown kind", kExperiment + "components:\n  - {name: a, kind: fixture.source}\n  - {name: b, kind: fixture.nope}\n",
+       {"@:4: component 'b': unknown component kind 'fixture.nope'", "known kinds: fixture.source, fixture.gain"}},
+      {"unknown variable in a connection",
+       kExperiment + "components:\n" + source + "  - {name: g, kind: fixture.gain}\nconnections:\n  - src.y0 -> g.u0\n"
+                     "  - src.y1 -> g.nope\n",
+       {"@:7: connection 'src.y1 -> g.nope': component 'g' (kind fixture.gain) has no variable or port 'nope' "
+        "(ports: in, out; inputs: u0, u1; outputs: y0, y1)"}},
+      {"unknown component in a connection", kExperiment + "components:\n" + source + "connections:\n  - src.y0 -> nobody.u\n",
+       {"@:5: connection 'src.y0 -> nobody.u': no component 'nobody' (components: src)"}},
+      {"port width mismatch",
+       kExperiment + "components:\n" + source + "  - {name: i, kind: fixture.integrator}\nconnections:\n  - src.out -> i.in\n",
+       {"@:6: connection 'src.out -> i.in': width mismatch: 'src.out' has 2 element(s), 'i.in' has 1"}},
+      {"connection from an input",
+       kExperiment + "components:\n  - {name: g, kind: fixture.gain}\n  - {name: i, kind: fixture.integrator}\n"
+                     "connections:\n  - g.u0 -> i.u\n",
+       {"@:6: connection 'g.u0 -> i.u': 'g.u0' is an input; a connection must start at an output"}},
+      {"input connected twice",
+       kExperiment + "components:\n" + source + "  - {name: i, kind: fixture.integrator}\nconnections:\n  - src.y0 -> i.u\n"
+                     "  - src.y1 -> i.u\n",
+       {"@:7: connection 'src.y1 -> i.u': input 'i.u' is already connected at @:6"}},
+      {"duplicate component name",
+       kExperiment + "components:\n  - name: a\n    kind: fixture.source\n  - name: a\n    kind: fixture.gain\n",
+       {"@:5: duplicate component name 'a' (first defined at @:3)"}},
+      // The cycle may be reported from any of its elements; each hop must appear in signal direction.
+      {"feedthrough cycle",
+       kExperiment + "components:\n  - {name: g1, kind: fixture.gain}\n  - {name: g2, kind: fixture.gain}\n"
+                     "connections:\n  - g1.out -> g2.in\n  - g2.out -> g1.in\n",
+       {"algebraic loop: direct-feedthrough cycle", "g1.y0 -> g2.u0", "g2.u0 -> g2.y0", "g2.y0 -> g1.u0",
+        "g1.u0 -> g1.y0", "@:6", "@:7"}},
+      {"step not positive", "experiment:\n  stop: 1\n  step: 0\ncomponents:\n  - {name: a, kind: fixture.source}\n",
+       {"@:3: experiment.step must be > 0, got 0"}},
+      {"step that does not divide the span",
+       "experiment:\n  stop: 1\n  step: 0.3\ncomponents:\n  - {name: a, kind: fixture.source}\n",
+       {"@:3: experiment: stop - start = 1 s is not a whole number of steps of 0.29999"}},
+      {"YAML syntax", kExperiment + "components:\n  - {name: a, kind: fixture.source\nconnections: []\n",
+       {"@:", "YAML syntax error"}},
+      {"misspelt key", kExperiment + "components:\n  - {name: a, kind: fixture.source}\nrecrod: [a.y0]\n",
+       {"@:4: scenario: unknown key 'recrod'"}},
+      {"unknown parameter",
+       kExperiment + "components:\n  - name: a\n    kind: fixture.source\n    parameters:\n      slope: 2\n      slop: 3\n",
+       {"@:7: component 'a' (kind fixture.source): no parameter 'slop' (parameters: slope, phase)"}},
+      {"output set as a parameter", kExperiment + "components:\n  - {name: a, kind: fixture.source, parameters: {y0: 1}}\n",
+       {"@:3: component 'a' (kind fixture.source): 'y0' is an output"}},
+      {"degrees for a quantity that is no angle",
+       kExperiment + "components:\n  - {name: a, kind: fixture.source, parameters: {slope_deg: 1}}\n",
+       {"@:3: component 'a' (kind fixture.source): 'slope_deg' converts degrees to radians, but 'slope' has unit '1'"}},
+      {"unknown recorded variable",
+       kExperiment + "components:\n  - {name: a, kind: fixture.source}\nrecord:\n  - a.y0\n  - a.y9\n",
+       {"@:6: record 'a.y9': component 'a' (kind fixture.source) has no variable or port"}},
+      {"unknown parameter set", kExperiment + "components:\n  - name: s\n    kind: fixture.sets\n    parameter_set: thesys\n",
+       {"@:5: component 's' (kind fixture.sets): unknown parameter set 'thesys' (sets: default, thesis)"}},
+      {"parameter set for a kind without one",
+       kExperiment + "components:\n  - {name: g, kind: fixture.gain, parameter_set: thesis}\n",
+       {"@:3: component 'g' (kind fixture.gain): this kind has no 'parameter_set' parameter"}},
+  };
+  for (const auto& c : cases) {
+    std::string file;
+    const std::string e = errorOf(c.yaml, file);
+    for (std::string expected : c.messages) {
+      for (auto at = expected.find('@'); at != std::string::npos; at = expected.find('@', at + file.size()))
+        expected.replace(at, 1, file);
+      EXPECT_THAT(e, HasSubstr(expected)) << c.what << ":\n" << c.yaml;
+    }
+  }
 }
 
 TEST(ScenarioErrors, OverrideOfUnknownComponent) {
