@@ -20,9 +20,11 @@ class Ik final : public SliderCrankComponent {
     std::vector<mechsim::ValueRef> q, v, a;
     for (int i = 0; i < 3; ++i) {
       const std::string name = kCoordinates[i].name;
-      q.push_back(addOutput(name, &q_[i], kCoordinates[i].unit, "position", target));
-      v.push_back(addOutput(name + "_dot", &v_[i], kCoordinates[i].rateUnit, "velocity", target));
-      a.push_back(addOutput(name + "_ddot", &a_[i], kCoordinates[i].accelerationUnit, "acceleration", target));
+      q.push_back(addOutput(name, &q_[i], kCoordinates[i].unit, "position", mechsim::sdk::dependsOn(target)));
+      v.push_back(
+          addOutput(name + "_dot", &v_[i], kCoordinates[i].rateUnit, "velocity", mechsim::sdk::dependsOn(target)));
+      a.push_back(addOutput(name + "_ddot", &a_[i], kCoordinates[i].accelerationUnit, "acceleration",
+                            mechsim::sdk::dependsOn(target)));
     }
     addPort("target", mechsim::Causality::input, target);
     addPort("q", mechsim::Causality::output, q);

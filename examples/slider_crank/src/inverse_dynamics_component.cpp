@@ -25,10 +25,10 @@ class InverseDynamics final : public SliderCrankComponent {
     }
     const auto force = addInput("slider.force", &force_, "N", "external force on the slider along +x");
     const auto inputs = allInputs();
-    const auto tau = addOutput("crank.tau", &torque_, "N.m", "crank torque", inputs);
+    const auto tau = addOutput("crank.tau", &torque_, "N.m", "crank torque", mechsim::sdk::dependsOn(inputs));
     const std::vector<mechsim::ValueRef> pin = {
-        addOutput("pin.fx", &pin_[0], "N", "force of the slider on the rod at B, x", inputs),
-        addOutput("pin.fz", &pin_[1], "N", "force of the slider on the rod at B, z", inputs)};
+        addOutput("pin.fx", &pin_[0], "N", "force of the slider on the rod at B, x", mechsim::sdk::dependsOn(inputs)),
+        addOutput("pin.fz", &pin_[1], "N", "force of the slider on the rod at B, z", mechsim::sdk::dependsOn(inputs))};
     addPort("q", mechsim::Causality::input, q);
     addPort("v", mechsim::Causality::input, vs);
     addPort("a", mechsim::Causality::input, as);

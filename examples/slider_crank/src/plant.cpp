@@ -23,10 +23,11 @@ class Plant final : public SliderCrankComponent {
     const auto force = addInput("slider.force", &u_[1], "N", "external force on the slider along +x");
     std::vector<mechsim::ValueRef> q, v;
     for (int i = 0; i < 3; ++i) {
-      q.push_back(addOutput(kCoordinates[i].name, &q_[i], kCoordinates[i].unit, "position"));
-      v.push_back(addOutput(std::string(kCoordinates[i].name) + "_dot", &v_[i], kCoordinates[i].rateUnit, "velocity"));
+      q.push_back(addOutput(kCoordinates[i].name, &q_[i], kCoordinates[i].unit, "position", mechsim::sdk::stateOnly));
+      v.push_back(addOutput(std::string(kCoordinates[i].name) + "_dot", &v_[i], kCoordinates[i].rateUnit, "velocity",
+                            mechsim::sdk::stateOnly));
     }
-    addOutput("energy", &energy_, "J", "kinetic + potential energy");
+    addOutput("energy", &energy_, "J", "kinetic + potential energy", mechsim::sdk::stateOnly);
     addPort("effort", mechsim::Causality::input, {tau});
     addPort("load", mechsim::Causality::input, {force});
     addPort("q", mechsim::Causality::output, q);

@@ -62,7 +62,8 @@ PdController::PdController(int width)
   // Each command depends at the same instant on its own channel's five inputs.
   std::vector<ValueRef> commands;
   for (std::size_t i = 0; i < width_; ++i)
-    commands.push_back(addOutput(element("a_cmd", i), &aCmd_[i], "1/s2", "commanded acceleration", channelInputs[i]));
+    commands.push_back(
+        addOutput(element("a_cmd", i), &aCmd_[i], "1/s2", "commanded acceleration", sdk::dependsOn(channelInputs[i])));
   addPort("a_cmd", Causality::output, commands);
 }
 

@@ -34,14 +34,15 @@ PoseError::PoseError() : ComponentBase(kKind, kDescription) {
   std::vector<ValueRef> position, orientation;
   for (int c = 0; c < 3; ++c)
     position.push_back(addOutput(std::string("position_error.") + kAxes[c], &positionError_[c], "m",
-                                 "desired minus measured position, world", {refs[0][c], refs[1][c]}));
+                                 "desired minus measured position, world", sdk::dependsOn({refs[0][c], refs[1][c]})));
   for (int c = 0; c < 3; ++c)
     orientation.push_back(addOutput(std::string("orientation_error.") + kAxes[c], &orientationError_[c], "rad",
-                                    "rotation vector of R_d R_m^T, world", angleInputs));
+                                    "rotation vector of R_d R_m^T, world", sdk::dependsOn(angleInputs)));
   addPort("position_error", Causality::output, position);
   addPort("orientation_error", Causality::output, orientation);
-  addOutput("position_error.norm", &positionNorm_, "m", "norm of the position error", positionInputs);
-  addOutput("orientation_error.angle", &angle_, "rad", "rotation angle of R_d R_m^T, in [0, pi]", angleInputs);
+  addOutput("position_error.norm", &positionNorm_, "m", "norm of the position error", sdk::dependsOn(positionInputs));
+  addOutput("orientation_error.angle", &angle_, "rad", "rotation angle of R_d R_m^T, in [0, pi]",
+            sdk::dependsOn(angleInputs));
 }
 
 void PoseError::evaluateOutputs() {

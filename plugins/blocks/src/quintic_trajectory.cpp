@@ -28,17 +28,18 @@ QuinticTrajectory::QuinticTrajectory() : ComponentBase(kKind, kDescription) {
   std::vector<ValueRef> position, velocity, acceleration, angularVelocity, angularAcceleration;
   for (int k = 0; k < 6; ++k) {
     const std::string c = kChannels[k], unit = kChannelUnits[k];
-    position.push_back(addOutput("position." + c, &position_[k], unit, "pose, channel " + c));
-    velocity.push_back(addOutput("velocity." + c, &velocity_[k], unit + "/s", "rate of channel " + c));
-    acceleration.push_back(
-        addOutput("acceleration." + c, &acceleration_[k], unit + "/s2", "second derivative of channel " + c));
+    position.push_back(addOutput("position." + c, &position_[k], unit, "pose, channel " + c, sdk::stateOnly));
+    velocity.push_back(addOutput("velocity." + c, &velocity_[k], unit + "/s", "rate of channel " + c, sdk::stateOnly));
+    acceleration.push_back(addOutput("acceleration." + c, &acceleration_[k], unit + "/s2",
+                                     "second derivative of channel " + c, sdk::stateOnly));
   }
   for (int k = 0; k < 3; ++k) {
     const std::string a = kAxes[k];
     angularVelocity.push_back(addOutput("angular_velocity." + a, &angularVelocity_[k], "rad/s",
-                                        "world-frame angular velocity of the Z-Y-Z angle path, " + a));
+                                        "world-frame angular velocity of the Z-Y-Z angle path, " + a, sdk::stateOnly));
     angularAcceleration.push_back(addOutput("angular_acceleration." + a, &angularAcceleration_[k], "rad/s2",
-                                            "world-frame angular acceleration of the Z-Y-Z angle path, " + a));
+                                            "world-frame angular acceleration of the Z-Y-Z angle path, " + a,
+                                            sdk::stateOnly));
   }
   addPort("position", Causality::output, position);
   addPort("velocity", Causality::output, velocity);

@@ -33,14 +33,14 @@ GaitComponent::GaitComponent() : HumanoidComponent(kKind, kDescription) {
   addParameter("gait.lateral_half_width", &p_.lateralHalfWidth, "m", "lateral foothold offset");
   addParameter("gait.sway_pivot", &p_.swayPivot, "m", "lateral IPM pivot A (0 = planar thesis gait); ignored if balanced");
   addParameter("gait.balanced", &balanced_, "true: search the sway pivot that keeps the ZMP in the stance sole");
-  addOutput("gait.sway_pivot_used", &swayPivot_, "m", "the lateral sway pivot in use");
+  addOutput("gait.sway_pivot_used", &swayPivot_, "m", "the lateral sway pivot in use", sdk::stateOnly);
   declareFrame("pelvis", "pelvis", Causality::output, pelvis_, "pelvis point c");
   declareFrame("left.foot", "left.foot", Causality::output, foot_[0], "left ankle centre, toes frame");
   declareFrame("right.foot", "right.foot", Causality::output, foot_[1], "right ankle centre, toes frame");
   addPort("stance", Causality::output,
-          {addOutput("left.stance", &stance_[0], "true while the left foot is the stance foot"),
-           addOutput("right.stance", &stance_[1], "true while the right foot is the stance foot")});
-  addOutput("step", &step_, "step index k");
+          {addOutput("left.stance", &stance_[0], "true while the left foot is the stance foot", sdk::stateOnly),
+           addOutput("right.stance", &stance_[1], "true while the right foot is the stance foot", sdk::stateOnly)});
+  addOutput("step", &step_, "step index k", sdk::stateOnly);
 }
 
 void GaitComponent::onEnterInitialization(double, double, double) {

@@ -132,9 +132,9 @@ std::vector<ValueRef> HumanoidComponent::declareFrame(const std::string& prefix,
                                                       Causality causality, FrameVariables& f, const std::string& what,
                                                       const std::vector<ValueRef>& dependsOn, bool withAcceleration) {
   auto add = [&](const std::string& name, double* storage, const char* unit, const std::string& description) {
-    return causality == Causality::input ? addInput(prefix + "." + name, storage, unit, what + ": " + description)
-                                         : addOutput(prefix + "." + name, storage, unit, what + ": " + description,
-                                                     dependsOn);
+    return causality == Causality::input
+               ? addInput(prefix + "." + name, storage, unit, what + ": " + description)
+               : addOutput(prefix + "." + name, storage, unit, what + ": " + description, sdk::dependsOn(dependsOn));
   };
   static const char* poseNames[] = {"qw", "qx", "qy", "qz", "x", "y", "z"};
   static const char* twistNames[] = {"wx", "wy", "wz", "vx", "vy", "vz"};
@@ -161,13 +161,16 @@ void HumanoidComponent::declareContactMonitors(ContactMonitors& m, const std::st
                                                const std::string& normalDescription,
                                                const std::vector<ValueRef>& dependsOn) {
   addPort("zmp", Causality::output,
-          {addOutput("zmp.x", &m.zmp[0], "m", zmpDescription, dependsOn),
-           addOutput("zmp.y", &m.zmp[1], "m", zmpDescription, dependsOn),
-           addOutput("zmp.z", &m.zmp[2], "m", zmpDescription, dependsOn)});
-  addOutput("weld.normal_positive", &m.normalPositive, normalDescription, dependsOn);
-  addOutput("weld.cop_inside_sole", &m.copInsideSole, "true if the ZMP lies inside the sole rectangle", dependsOn);
-  addOutput("weld.within_friction", &m.withinFriction, "true if |f_t| <= contact.friction f_n", dependsOn);
-  addOutput("weld.holds", &m.holds, "true if all three hold: the weld would hold in reality", dependsOn);
+          {addOutput("zmp.x", &m.zmp[0], "m", zmpDescription, sdk::dependsOn(dependsOn)),
+           addOutput("zmp.y", &m.zmp[1], "m", zmpDescription, sdk::dependsOn(dependsOn)),
+           addOutput("zmp.z", &m.zmp[2], "m", zmpDescription, sdk::dependsOn(dependsOn))});
+  addOutput("weld.normal_positive", &m.normalPositive, normalDescription, sdk::dependsOn(dependsOn));
+  addOutput("weld.cop_inside_sole", &m.copInsideSole, "true if the ZMP lies inside the sole rectangle",
+            sdk::dependsOn(dependsOn));
+  addOutput("weld.within_friction", &m.withinFriction, "true if |f_t| <= contact.friction f_n",
+            sdk::dependsOn(dependsOn));
+  addOutput("weld.holds", &m.holds, "true if all three hold: the weld would hold in reality",
+            sdk::dependsOn(dependsOn));
 }
 
 }  // namespace mechsim::humanoid_plugin

@@ -32,11 +32,12 @@ IkComponent::IkComponent() : HumanoidComponent(kKind, kDescription) {
 
   const std::vector<ValueRef> in = allInputs();
   std::vector<ValueRef> q, v, a;
-  for (std::size_t j = 0; j < names.size(); ++j) q.push_back(addOutput(names[j], &joints_.q[j], "rad", "joint angle", in));
   for (std::size_t j = 0; j < names.size(); ++j)
-    v.push_back(addOutput(names[j] + ".dot", &joints_.v[j], "rad/s", "joint rate", in));
+    q.push_back(addOutput(names[j], &joints_.q[j], "rad", "joint angle", sdk::dependsOn(in)));
   for (std::size_t j = 0; j < names.size(); ++j)
-    a.push_back(addOutput(names[j] + ".ddot", &joints_.a[j], "rad/s2", "joint acceleration", in));
+    v.push_back(addOutput(names[j] + ".dot", &joints_.v[j], "rad/s", "joint rate", sdk::dependsOn(in)));
+  for (std::size_t j = 0; j < names.size(); ++j)
+    a.push_back(addOutput(names[j] + ".ddot", &joints_.a[j], "rad/s2", "joint acceleration", sdk::dependsOn(in)));
   addPort("joints", Causality::output, q);
   addPort("joint_rates", Causality::output, v);
   addPort("joint_accelerations", Causality::output, a);
@@ -46,7 +47,8 @@ IkComponent::IkComponent() : HumanoidComponent(kKind, kDescription) {
     for (int k = 0; k < 5; ++k)
       for (int c = 0; c < 3; ++c)
         addOutput(std::string(s == 0 ? "left." : "right.") + pointNames[k] + "." + "xyz"[c],
-                  &points_[static_cast<std::size_t>(15 * s + 3 * k + c)], "m", std::string(pointWhat[k]) + " (world)", in);
+                  &points_[static_cast<std::size_t>(15 * s + 3 * k + c)], "m", std::string(pointWhat[k]) + " (world)",
+                  sdk::dependsOn(in));
 }
 
 void IkComponent::onEnterInitialization(double, double, double) {

@@ -32,27 +32,31 @@ InverseDynamicsComponent::InverseDynamicsComponent()
   const std::vector<ValueRef> in = allInputs();
   std::vector<ValueRef> tau, base;
   for (std::size_t j = 0; j < names.size(); ++j)
-    tau.push_back(addOutput(names[j] + ".tau", &tau_[j], "N.m", "joint torque on the child body about +axis", in));
+    tau.push_back(addOutput(names[j] + ".tau", &tau_[j], "N.m", "joint torque on the child body about +axis",
+                            sdk::dependsOn(in)));
   addPort("tau", Causality::output, tau);
   static const char* wrenchNames[] = {"nx", "ny", "nz", "fx", "fy", "fz"};
   for (int i = 0; i < 6; ++i)
-    base.push_back(addOutput(std::string("base_residual.") + wrenchNames[i], &baseResidual_[static_cast<std::size_t>(i)],
-                             i < 3 ? "N.m" : "N", "base rows b[0:6] (moment about c; force); ignored in thesis mode", in));
+    base.push_back(addOutput(std::string("base_residual.") + wrenchNames[i],
+                             &baseResidual_[static_cast<std::size_t>(i)], i < 3 ? "N.m" : "N",
+                             "base rows b[0:6] (moment about c; force); ignored in thesis mode", sdk::dependsOn(in)));
   addPort("base_residual", Causality::output, base);
   for (int s = 0; s < 2; ++s) {
     std::vector<ValueRef> w;
     for (int i = 0; i < 6; ++i)
       w.push_back(addOutput(std::string(s ? "right" : "left") + ".ground." + wrenchNames[i],
                             &wrench_[static_cast<std::size_t>(6 * s + i)], i < 3 ? "N.m" : "N",
-                            "physical-mode ground wrench on the foot (moment about the sole point S; force; world)", in));
+                            "physical-mode ground wrench on the foot (moment about the sole point S; force; world)",
+                            sdk::dependsOn(in)));
     addPort(std::string(s ? "right" : "left") + ".ground", Causality::output, w);
   }
   declareContactMonitors(monitors_, "ZMP = centre of pressure of the stance foot (world)",
                          "true if the stance normal force is > 0", in);
-  addOutput("zmp.defined", &zmpDefined_,
-            "true if a ZMP exists (some stance foot has a normal force > contact.min_normal_force); false: zmp.* is the "
-            "mean stance sole point S (the pelvis point c on the ground without a stance foot), not a ZMP",
-            in);
+  addOutput(
+      "zmp.defined", &zmpDefined_,
+      "true if a ZMP exists (some stance foot has a normal force > contact.min_normal_force); false: zmp.* is the "
+      "mean stance sole point S (the pelvis point c on the ground without a stance foot), not a ZMP",
+      sdk::dependsOn(in));
 }
 
 void InverseDynamicsComponent::onEnterInitialization(double, double, double) {

@@ -36,13 +36,15 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
   init.insert(init.end(), iv.begin(), iv.end());
 
   declareFrame("pelvis", "pelvis", Causality::output, pelvis_, "pelvis point c", init, false);
-  addOutput("pelvis.phi", &zyz_[0], "rad", "pelvis ZYZ phi (psi = 0 and phi the whole yaw at theta = 0)", init);
-  addOutput("pelvis.theta", &zyz_[1], "rad", "pelvis ZYZ theta", init);
-  addOutput("pelvis.psi", &zyz_[2], "rad", "pelvis ZYZ psi", init);
+  addOutput("pelvis.phi", &zyz_[0], "rad", "pelvis ZYZ phi (psi = 0 and phi the whole yaw at theta = 0)",
+            sdk::dependsOn(init));
+  addOutput("pelvis.theta", &zyz_[1], "rad", "pelvis ZYZ theta", sdk::dependsOn(init));
+  addOutput("pelvis.psi", &zyz_[2], "rad", "pelvis ZYZ psi", sdk::dependsOn(init));
   std::vector<ValueRef> q, v;
-  for (std::size_t j = 0; j < names.size(); ++j) q.push_back(addOutput(names[j], &joints_.q[j], "rad", "joint angle", init));
   for (std::size_t j = 0; j < names.size(); ++j)
-    v.push_back(addOutput(names[j] + ".dot", &joints_.v[j], "rad/s", "joint rate", init));
+    q.push_back(addOutput(names[j], &joints_.q[j], "rad", "joint angle", sdk::dependsOn(init)));
+  for (std::size_t j = 0; j < names.size(); ++j)
+    v.push_back(addOutput(names[j] + ".dot", &joints_.v[j], "rad/s", "joint rate", sdk::dependsOn(init)));
   addPort("joints", Causality::output, q);
   addPort("joint_rates", Causality::output, v);
   // The weld force is algebraic: it answers the torques applied at the same instant (direct
@@ -54,33 +56,37 @@ PlantComponent::PlantComponent() : HumanoidComponent(kKind, kDescription) {
   std::vector<ValueRef> w;
   for (int i = 0; i < 6; ++i)
     w.push_back(addOutput(std::string("ground.") + wrenchNames[i], &wrench_[static_cast<std::size_t>(i)],
-                          i < 3 ? "N.m" : "N", "weld wrench on the stance foot under the current torques (moment about S; force; world)",
-                          contact));
+                          i < 3 ? "N.m" : "N",
+                          "weld wrench on the stance foot under the current torques (moment about S; force; world)",
+                          sdk::dependsOn(contact)));
   addPort("ground", Causality::output, w);
   declareContactMonitors(monitors_, "ZMP = centre of pressure of the stance foot (world); see zmp.defined",
                          "true if the stance normal force is > contact.min_normal_force", contact);
   addPort("stance", Causality::output,
-          {addOutput("left.stance", &stance_[0], "true while the left foot is welded", init),
-           addOutput("right.stance", &stance_[1], "true while the right foot is welded", init)});
-  addOutput("constraint_residual", &residual_, "1", "max |Phi|, |J nu| (m, rad, m/s, rad/s)", init);
-  addOutput("quat_norm_error", &normError_, "1", "|quat| - 1 (kept by the kinematics)", init);
-  addOutput("energy", &energy_, "J", "kinetic + potential energy", init);
-  addOutput("impact_velocity", &impact_, "m/s", "|J nu-| at the last support exchange", init);
-  addOutput("zmp.defined", &zmpDefined_,
-            "true if a ZMP exists (stance normal force > contact.min_normal_force); false: zmp.* is the stance sole point S "
-            "(the pelvis point c on the ground in flight), not a ZMP",
-            contact);
+          {addOutput("left.stance", &stance_[0], "true while the left foot is welded", sdk::dependsOn(init)),
+           addOutput("right.stance", &stance_[1], "true while the right foot is welded", sdk::dependsOn(init))});
+  addOutput("constraint_residual", &residual_, "1", "max |Phi|, |J nu| (m, rad, m/s, rad/s)", sdk::dependsOn(init));
+  addOutput("quat_norm_error", &normError_, "1", "|quat| - 1 (kept by the kinematics)", sdk::dependsOn(init));
+  addOutput("energy", &energy_, "J", "kinetic + potential energy", sdk::dependsOn(init));
+  addOutput("impact_velocity", &impact_, "m/s", "|J nu-| at the last support exchange", sdk::dependsOn(init));
+  addOutput(
+      "zmp.defined", &zmpDefined_,
+      "true if a ZMP exists (stance normal force > contact.min_normal_force); false: zmp.* is the stance sole point S "
+      "(the pelvis point c on the ground in flight), not a ZMP",
+      sdk::dependsOn(contact));
   addOutput("init.velocity_projection", &initVelocityProjection_, "m/s",
-            "|J nu0|: the weld and lock velocity violation of init.* removed at t0 (kinetic-metric projection)", init);
+            "|J nu0|: the weld and lock velocity violation of init.* removed at t0 (kinetic-metric projection)",
+            sdk::dependsOn(init));
   addOutput("init.position_projection", &initPositionProjection_, "rad",
-            "max |dq| of init.* to satisfy the toe locks (the weld is taken where the stance foot starts)", init);
+            "max |dq| of init.* to satisfy the toe locks (the weld is taken where the stance foot starts)",
+            sdk::dependsOn(init));
   // Declared last so that the value references above stay those of earlier versions.
   static const char* angleNames[] = {"phi", "theta", "psi"};
   for (std::size_t i = 0; i < 3; ++i) {
     const ValueRef rate = addOutput(std::string("pelvis.") + angleNames[i] + ".dot", &zyzRates_[i], "rad/s",
                                     std::string("pelvis ZYZ rate d") + angleNames[i] +
                                         "/dt = (E^-1 omega); NaN where |sin theta| < zyz.singular_tol",
-                                    init);
+                                    sdk::dependsOn(init));
     // The upright pelvis of every walk is at the singularity: only a reader of the rates is told.
     explainUndefined(rate, [this] { return zyzSingularWarning(); });
   }

@@ -13,7 +13,7 @@ IkComponent::IkComponent() : Rrrur3Component(kKind, kDescription) {
     std::vector<ValueRef> refs;
     for (int k = 0; k < 18; ++k)
       refs.push_back(addOutput(jointName(k / 6, k % 6, prefixes[p]), &joints_[18 * p + k], units[p],
-                               "joint coordinate of the IK solution", taskInputRefs_));
+                               "joint coordinate of the IK solution", sdk::dependsOn(taskInputRefs_)));
     addPort(ports[p], Causality::output, refs);
   }
 }

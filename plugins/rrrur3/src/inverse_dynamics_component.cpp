@@ -33,13 +33,17 @@ InverseDynamicsComponent::InverseDynamicsComponent() : Rrrur3Component(kKind, kD
   const std::vector<ValueRef> inputs = allInputs();
   std::vector<ValueRef> tau, ff;
   for (int k = 0; k < 6; ++k) {
-    tau.push_back(addOutput(torqueName(k), &torque_[k], "N.m", "actuator torque on the distal body (+axis)", inputs));
-    ff.push_back(addOutput("feedforward." + torqueName(k), &feedforward_[k], "N.m", "inverse dynamics at the desired motion", inputs));
+    tau.push_back(addOutput(torqueName(k), &torque_[k], "N.m", "actuator torque on the distal body (+axis)",
+                            sdk::dependsOn(inputs)));
+    ff.push_back(addOutput("feedforward." + torqueName(k), &feedforward_[k], "N.m",
+                           "inverse dynamics at the desired motion", sdk::dependsOn(inputs)));
   }
   addPort("torque", Causality::output, tau);
   addPort("feedforward_torque", Causality::output, ff);
-  addOutput("tracking_error.position", &positionError_, "m", "|p_d - p| of the measured platform", inputs);
-  addOutput("tracking_error.orientation", &orientationError_, "rad", "angle of R_d R^T of the measured platform", inputs);
+  addOutput("tracking_error.position", &positionError_, "m", "|p_d - p| of the measured platform",
+            sdk::dependsOn(inputs));
+  addOutput("tracking_error.orientation", &orientationError_, "rad", "angle of R_d R^T of the measured platform",
+            sdk::dependsOn(inputs));
 }
 
 void InverseDynamicsComponent::onEnterInitialization(double, double, double) {

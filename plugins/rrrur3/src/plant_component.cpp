@@ -29,20 +29,23 @@ PlantComponent::PlantComponent() : Rrrur3Component(kKind, kDescription) {
                            "platform.wx", "platform.wy", "platform.wz"};
   const char* units[13] = {"m", "m", "m", "1", "1", "1", "1", "m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"};
   std::vector<ValueRef> refs;
-  for (int k = 0; k < 13; ++k) refs.push_back(addOutput(names[k], &platform_[k], units[k], "measured platform state (world)"));
+  for (int k = 0; k < 13; ++k)
+    refs.push_back(addOutput(names[k], &platform_[k], units[k], "measured platform state (world)", sdk::stateOnly));
   addPort("position", Causality::output, {refs.begin(), refs.begin() + 3});
   addPort("orientation", Causality::output, {refs.begin() + 3, refs.begin() + 7});
   addPort("velocity", Causality::output, {refs.begin() + 7, refs.begin() + 10});
   addPort("angular_velocity", Causality::output, {refs.begin() + 10, refs.end()});
   std::vector<ValueRef> q, v;
   for (int k = 0; k < 18; ++k) {
-    q.push_back(addOutput(jointName(k / 6, k % 6, "theta"), &joints_[k], "rad", "joint position"));
-    v.push_back(addOutput(jointName(k / 6, k % 6, "omega"), &joints_[18 + k], "rad/s", "joint velocity"));
+    q.push_back(addOutput(jointName(k / 6, k % 6, "theta"), &joints_[k], "rad", "joint position", sdk::stateOnly));
+    v.push_back(
+        addOutput(jointName(k / 6, k % 6, "omega"), &joints_[18 + k], "rad/s", "joint velocity", sdk::stateOnly));
   }
   addPort("joint_position", Causality::output, q);
   addPort("joint_velocity", Causality::output, v);
-  addOutput("constraint_residual", &residual_, "1", "max(|Phi|, |G v|) of the loop closure (m, rad, m/s, rad/s)");
-  addOutput("energy", &energy_, "J", "kinetic + potential energy");
+  addOutput("constraint_residual", &residual_, "1", "max(|Phi|, |G v|) of the loop closure (m, rad, m/s, rad/s)",
+            sdk::stateOnly);
+  addOutput("energy", &energy_, "J", "kinetic + potential energy", sdk::stateOnly);
   // Declared last so that earlier value references stay those of version 1.0.
   addParameter("jacobian_reuse", &jacobianReuse_, "1", sdk::kJacobianReuseDescription);
   declareSolverStatistics(solver_);

@@ -26,7 +26,8 @@ class IkComponent final : public ModelComponent {
       std::vector<ValueRef> out;
       const auto joints = jointNames(suffix[level]);
       for (int k = 0; k < rus6::kJointCoordinates; ++k)
-        out.push_back(addOutput(joints[k], &joints_[level][k], units[level][1], "joint coordinate (rus6.md §2)", upTo));
+        out.push_back(addOutput(joints[k], &joints_[level][k], units[level][1], "joint coordinate (rus6.md §2)",
+                                sdk::dependsOn(upTo)));
       addPort(jointPorts[level], Causality::output, out);
     }
   }

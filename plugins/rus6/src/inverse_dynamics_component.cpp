@@ -39,7 +39,7 @@ class InverseDynamicsComponent final : public ModelComponent {
     std::vector<ValueRef> tau;
     for (int i = 0; i < rus6::kLegs; ++i)
       tau.push_back(addOutput("leg" + std::to_string(i + 1) + ".tau", &result_.tau[i], "N.m",
-                              "actuator torque t^i about +x4", inputs));
+                              "actuator torque t^i about +x4", sdk::dependsOn(inputs)));
     addPort("tau", Causality::output, tau);
     // Reactions, world components (rus6.md §6 sign conventions).
     const std::pair<const char*, Eigen::Vector3d rus6::LegReactions::*> reactions[] = {

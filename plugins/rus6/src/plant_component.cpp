@@ -51,14 +51,16 @@ class PlantComponent final : public ModelComponent {
       const auto names = taskNames(suffix[level]);
       for (int c = 0; c < 6; ++c)
         port.push_back(addOutput(names[c], &task_[level][c], units[level][c / 3],
-                                 "platform task coordinate (Z-Y-Z; phi := 0 at sin(theta) < 1e-9)"));
+                                 "platform task coordinate (Z-Y-Z; phi := 0 at sin(theta) < 1e-9)", sdk::stateOnly));
       addPort(ports[level], Causality::output, port);
     }
     std::vector<ValueRef> quaternion, omega;
     for (int c = 0; c < 4; ++c)
-      quaternion.push_back(addOutput("platform.q" + std::to_string(c), &quaternion_[c], "1", "platform quaternion, scalar first"));
+      quaternion.push_back(addOutput("platform.q" + std::to_string(c), &quaternion_[c], "1",
+                                     "platform quaternion, scalar first", sdk::stateOnly));
     for (int c = 0; c < 3; ++c)
-      omega.push_back(addOutput(std::string("platform.omega.") + "xyz"[c], &omega_[c], "rad/s", "platform angular velocity, world"));
+      omega.push_back(addOutput(std::string("platform.omega.") + "xyz"[c], &omega_[c], "rad/s",
+                                "platform angular velocity, world", sdk::stateOnly));
     addPort("quaternion", Causality::output, quaternion);
     addPort("angular_velocity", Causality::output, omega);
     const char* jointPorts[2] = {"joints", "joint_rates"};
@@ -66,16 +68,18 @@ class PlantComponent final : public ModelComponent {
       std::vector<ValueRef> port;
       const auto names = jointNames(suffix[level]);
       for (int k = 0; k < rus6::kJointCoordinates; ++k)
-        port.push_back(addOutput(names[k], &joints_[level][k], units[level][1], "joint coordinate (rus6.md §2)"));
+        port.push_back(
+            addOutput(names[k], &joints_[level][k], units[level][1], "joint coordinate (rus6.md §2)", sdk::stateOnly));
       addPort(jointPorts[level], Causality::output, port);
     }
-    addOutput("constraint_residual", &constraintResidual_, "m", "max of |Phi| (m) and |Phi_v v| (m/s)");
-    addOutput("residual.position", &monitor_.positionResidual, "m", "max |Phi_i|");
-    addOutput("residual.velocity", &monitor_.velocityResidual, "m/s", "max |Phi_v v|");
-    addOutput("residual.norm", &monitor_.normResidual, "1", "| |q_p| - 1 |");
-    addOutput("residual.mu", &monitor_.multiplierNorm, "m/s", "max |mu*| (GGL drift multipliers, GglDae::convergedDriftMultiplier)");
-    addOutput("energy", &monitor_.energy, "J", "kinetic + potential energy");
-    addOutput("work", &monitor_.work, "J", "input work of torques and tool loads since the start");
+    addOutput("constraint_residual", &constraintResidual_, "m", "max of |Phi| (m) and |Phi_v v| (m/s)", sdk::stateOnly);
+    addOutput("residual.position", &monitor_.positionResidual, "m", "max |Phi_i|", sdk::stateOnly);
+    addOutput("residual.velocity", &monitor_.velocityResidual, "m/s", "max |Phi_v v|", sdk::stateOnly);
+    addOutput("residual.norm", &monitor_.normResidual, "1", "| |q_p| - 1 |", sdk::stateOnly);
+    addOutput("residual.mu", &monitor_.multiplierNorm, "m/s",
+              "max |mu*| (GGL drift multipliers, GglDae::convergedDriftMultiplier)", sdk::stateOnly);
+    addOutput("energy", &monitor_.energy, "J", "kinetic + potential energy", sdk::stateOnly);
+    addOutput("work", &monitor_.work, "J", "input work of torques and tool loads since the start", sdk::stateOnly);
     for (int i = 0; i < rus6::kLegs; ++i) {
       const std::string leg = "leg" + std::to_string(i + 1);
       for (int c = 0; c < 3; ++c)

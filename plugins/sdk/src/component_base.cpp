@@ -113,9 +113,9 @@ ValueRef ComponentBase::addInput(const std::string& name, double* storage, const
 }
 
 ValueRef ComponentBase::addOutput(const std::string& name, double* storage, const std::string& unit,
-                                  const std::string& description, std::vector<ValueRef> dependsOn) {
+                                  const std::string& description, const Feedthrough& feedthrough) {
   VariableInfo v = variable(name, Causality::output, Variability::continuous, unit, description, VariableType::float64);
-  v.dependsOn = std::move(dependsOn);
+  v.dependsOn = feedthrough.inputs();
   return add(std::move(v), storage);
 }
 

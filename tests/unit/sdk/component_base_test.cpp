@@ -19,9 +19,9 @@ class Integrator : public mechsim::sdk::ComponentBase {
     gainRef = addParameter("gain", &gain, "1", "input gain");
     limitRef = addParameter("warn_above", &warnAbove, "1", "warn when |x| exceeds this");
     inputRef = addInput("u", &u, "1", "rate");
-    outputRef = addOutput("x", &x, "1", "state");
-    doubledRef = addOutput("twice_u", &twiceU, "1", "2 u (feedthrough)", {inputRef});
-    inverseRef = addOutput("inverse_u", &inverseU, "1", "1 / u; NaN at u = 0", {inputRef});
+    outputRef = addOutput("x", &x, "1", "state", mechsim::sdk::stateOnly);
+    doubledRef = addOutput("twice_u", &twiceU, "1", "2 u (feedthrough)", mechsim::sdk::dependsOn({inputRef}));
+    inverseRef = addOutput("inverse_u", &inverseU, "1", "1 / u; NaN at u = 0", mechsim::sdk::dependsOn({inputRef}));
     explainUndefined(inverseRef, [] { return std::string("inverse_u is undefined at u = 0"); });
   }
   using ComponentBase::explainUndefined;
@@ -48,7 +48,7 @@ class Log : public mechsim::sdk::ComponentBase {
  public:
   Log() : ComponentBase("test.log", "log += word at every step") {
     wordRef = addInput("word", &word, "appended at every step");
-    logRef = addOutput("log", &log, "the words of every step, in order");
+    logRef = addOutput("log", &log, "the words of every step, in order", mechsim::sdk::stateOnly);
   }
   mechsim::ValueRef wordRef, logRef;
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "mechsim/component.hpp"
+#include "mechsim/sdk/feedthrough.hpp"
 
 namespace mechsim::sdk {
 
@@ -49,9 +50,9 @@ class ComponentBase : public Component {
                         const std::string& description, Variability variability = Variability::fixed);
   ValueRef addInput(const std::string& name, double* storage, const std::string& unit,
                     const std::string& description);
-  // dependsOn: the inputs this output depends on at the same instant (direct feedthrough).
-  ValueRef addOutput(const std::string& name, double* storage, const std::string& unit,
-                     const std::string& description, std::vector<ValueRef> dependsOn = {});
+  // feedthrough: sdk::dependsOn({...}) the inputs it follows at the same instant, or sdk::stateOnly.
+  ValueRef addOutput(const std::string& name, double* storage, const std::string& unit, const std::string& description,
+                     const Feedthrough& feedthrough);
   ValueRef addLocal(const std::string& name, double* storage, const std::string& unit,
                     const std::string& description);
   // The same for Int64 (std::int64_t), Boolean (bool) and String (std::string) members, which FMI
@@ -67,9 +68,9 @@ class ComponentBase : public Component {
   }
   template <class T>
   ValueRef addOutput(const std::string& name, T* storage, const std::string& description,
-                     std::vector<ValueRef> dependsOn = {}) {
+                     const Feedthrough& feedthrough) {
     VariableInfo v = variable(name, Causality::output, Variability::continuous, "", description, typeOf<T>());
-    v.dependsOn = std::move(dependsOn);
+    v.dependsOn = feedthrough.inputs();
     return add(std::move(v), storage);
   }
   template <class T>
