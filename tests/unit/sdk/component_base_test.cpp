@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "mechsim/sdk/component_base.hpp"
 
@@ -125,7 +127,13 @@ TEST(ComponentBase, FeedthroughOutputsFollowInputsAtTheSameInstant) {
   set(c, c.inputRef, 3.0);
   EXPECT_EQ(get(c, c.doubledRef), 6.0);
   EXPECT_EQ(c.info().variables[c.doubledRef].dependsOn, std::vector<mechsim::ValueRef>{c.inputRef});
+  EXPECT_TRUE(c.info().variables[c.outputRef].dependsOn.empty());  // declared sdk::stateOnly
 }
+
+// An output's feedthrough has no default: neither `Feedthrough{}` nor a plain vector of references
+// is one, so an addOutput without sdk::dependsOn or sdk::stateOnly does not compile.
+static_assert(!std::is_default_constructible_v<mechsim::sdk::Feedthrough>);
+static_assert(!std::is_convertible_v<std::vector<mechsim::ValueRef>, mechsim::sdk::Feedthrough>);
 
 TEST(ComponentBase, WarnFromAStepReturnsWarningAndKeepsTheStep) {
   Integrator c;
