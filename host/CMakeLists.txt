@@ -11,13 +11,24 @@ target_link_libraries(mechsim_host_plugins
 # The build's own plugin folder is the last entry of the default search path.
 target_compile_definitions(mechsim_host_plugins PRIVATE MECHSIM_BUILD_PLUGIN_DIR="${MECHSIM_PLUGIN_DIR}")
 
+# The shared-memory channel and messages between the host and mechsim-worker, which runs an
+# isolated component in a process of its own (src/isolated_component.hpp).
+add_library(mechsim_host_channel STATIC src/shared_channel.cpp src/worker_protocol.cpp)
+target_include_directories(mechsim_host_channel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(mechsim_host_channel PUBLIC mechsim::interfaces PRIVATE mechsim_warnings)
+add_executable(mechsim-worker worker/main.cpp worker/component_server.cpp)
+target_link_libraries(mechsim-worker PRIVATE mechsim_host_channel mechsim::host_plugins mechsim_fmi_import mechsim_warnings)
+
 # Scenarios, the diagram and its exchange plan, the master and its thread pool, result recording.
 add_library(mechsim_host STATIC
   src/scenario.cpp src/strict_yaml.cpp src/diagram.cpp src/exchange_plan.cpp src/islands.cpp src/island_partition.cpp src/thread_choice.cpp
-  src/master.cpp src/typed_numbers.cpp src/step_pool.cpp src/csv_writer.cpp src/output_guard.cpp src/plot.cpp src/solver_summary.cpp)
+  src/master.cpp src/typed_numbers.cpp src/step_pool.cpp src/csv_writer.cpp src/output_guard.cpp src/plot.cpp src/solver_summary.cpp src/isolated_component.cpp)
 add_library(mechsim::host ALIAS mechsim_host)
 target_link_libraries(mechsim_host PUBLIC mechsim::host_plugins mechsim_fmi_import Threads::Threads
-  PRIVATE yaml-cpp mechsim_warnings)
+  PRIVATE yaml-cpp mechsim_host_channel mechsim_warnings)
+# The worker program of isolated components, if none is found next to the running program.
+target_compile_definitions(mechsim_host PRIVATE MECHSIM_WORKER_BINARY="$<TARGET_FILE:mechsim-worker>")
+add_dependencies(mechsim_host mechsim-worker)
 
 # The `mechsim` program.
 add_executable(mechsim

@@ -1,6 +1,8 @@
 #include "arguments.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstdlib>
 
 namespace mechsim::cli {
@@ -63,6 +65,15 @@ unsigned positiveInteger(const Arguments& a, const std::string& option, const st
   if (value.empty() || *end != '\0' || n < 1 || n > 1024)
     a.fail(option + " needs a whole number from 1 to 1024, got '" + value + "'");
   return static_cast<unsigned>(n);
+}
+
+double positiveSeconds(const Arguments& a, const std::string& option, const std::string& value) {
+  char* end = nullptr;
+  errno = 0;
+  const double s = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || errno != 0 || !std::isfinite(s) || s <= 0.0)
+    a.fail(option + " needs a time in seconds > 0, got '" + value + "'");
+  return s;
 }
 
 }  // namespace mechsim::cli

@@ -37,5 +37,7 @@ class Arguments {
 
 // A positive integer option value, e.g. --threads.
 unsigned positiveInteger(const Arguments& a, const std::string& option, const std::string& value);
+// A finite time in seconds > 0, e.g. --call-timeout.
+double positiveSeconds(const Arguments& a, const std::string& option, const std::string& value);
 
 }  // namespace mechsim::cli

@@ -21,7 +21,7 @@ namespace {
 
 const char* kHelp =
     "usage: mechsim run SCENARIO [-o FILE] [--threads N] [--stop T] [--set comp.param=value]...\n"
-    "                   [--plugin-path DIR]...\n"
+    "                   [--isolate] [--call-timeout S] [--plugin-path DIR]...\n"
     "\n"
     "Runs the scenario file SCENARIO (YAML, see host/README.md) and writes the recorded variables as CSV.\n"
     "\n"
@@ -30,6 +30,10 @@ const char* kHelp =
     "  --stop T            end the run at T s instead of the scenario's stop (a whole number of steps)\n"
     "  --set c.p=VALUE     override parameter p of component c (SI units; a key ending in _deg is in\n"
     "                      degrees; c.parameter_set=NAME selects a named parameter set); repeatable\n"
+    "  --isolate           run every component in a worker process of its own (as `isolation: process`\n"
+    "                      does for one): a component that crashes or hangs fails the run, not mechsim\n"
+    "  --call-timeout S    an isolated component's call that takes more than S s fails the run and its\n"
+    "                      worker is killed (default: no limit)\n"
     "  --plugin-path DIR   search DIR for plugins before MECHSIM_PLUGIN_PATH and the build's folder;\n"
     "                      repeatable\n"
     "  --quiet             print errors only (no progress bar, warnings or summary)\n"
@@ -63,6 +67,9 @@ int runCommand(const std::vector<std::string>& argv) {
   const auto stop = args.option("--stop");
   const auto overrides = args.options("--set");
   const bool quiet = args.flag("--quiet"), verbose = args.flag("--verbose");
+  host::IsolationOptions isolation;
+  isolation.everyComponent = args.flag("--isolate");
+  if (const auto timeout = args.option("--call-timeout")) isolation.callTimeout = positiveSeconds(args, "--call-timeout", *timeout);
   if (quiet && verbose) args.fail("--quiet and --verbose exclude each other");
   const Verbosity verbosity = quiet ? Verbosity::quiet : verbose ? Verbosity::verbose : Verbosity::normal;
   host::RunOptions options;
@@ -74,7 +81,7 @@ int runCommand(const std::vector<std::string>& argv) {
   host::Scenario scenario = host::loadScenario(file);
   if (stop) host::applyStop(scenario, *stop);
   for (const auto& o : overrides) host::applyOverride(scenario, o);
-  host::Diagram diagram = host::Diagram::build(scenario, plugins, logFmuMessage);
+  host::Diagram diagram = host::Diagram::build(scenario, plugins, logFmuMessage, isolation);
 
   std::filesystem::path results = output ? *output : scenario.output;
   if (results.empty()) results = std::filesystem::path(file).stem().string() + ".csv";

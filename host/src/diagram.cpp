@@ -1,9 +1,11 @@
 #include "mechsim/host/diagram.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 
+#include "isolated_component.hpp"
 #include "mechsim/host/error.hpp"
 #include "mechsim/host/variable_lookup.hpp"
 #include "mechsim/value.hpp"
@@ -42,17 +44,21 @@ struct Endpoint {
 
 class Builder {
  public:
-  Builder(const Scenario& s, const PluginRegistry& plugins, const fmi::FmuLog& log)
-      : scenario_(s), plugins_(plugins), log_(log) {}
+  Builder(const Scenario& s, const PluginRegistry& plugins, const fmi::FmuLog& log, const IsolationOptions& isolation)
+      : scenario_(s), plugins_(plugins), log_(log), isolation_(isolation) {}
 
   void instantiate(std::vector<Instance>& instances) {
     for (const auto& spec : scenario_.components) {
+      const bool isolated = isolation_.everyComponent || spec.isolation == Isolation::process;
       if (spec.kind == kFmuKind) {
-        instances.push_back({spec.name, "fmu '" + spec.file.string() + "'", spec.where, importFmu(spec)});
+        instances.push_back({spec.name, "fmu '" + spec.file.string() + "'", spec.where,
+                             isolated ? isolate(spec, {WorkerTarget::Source::fmu, fmuFile(scenario_, spec), spec.name})
+                                      : importFmu(spec)});
       } else {
         std::shared_ptr<Component> component;
         try {
-          component = plugins_.createComponent(spec.kind);
+          component = isolated ? isolate(spec, {WorkerTarget::Source::plugin, plugins_.pluginFor(spec.kind).file(), spec.kind})
+                               : plugins_.createComponent(spec.kind);
         } catch (const PluginLoadError& e) {
           throw HostError(spec.where + ": component '" + spec.name + "': " + e.what());
         }
@@ -224,6 +230,16 @@ class Builder {
     }
   }
 
+  // The component in a worker process; of an FMU, the host reads the variables it ignores itself.
+  std::shared_ptr<Component> isolate(const ComponentSpec& spec, const WorkerTarget& target) {
+    try {
+      if (target.source == WorkerTarget::Source::fmu) ignored_[spec.name] = fmi::inspectFmu(target.file).description.ignored;
+      return IsolatedComponent::start(target, isolation_.callTimeout, log_);
+    } catch (const std::exception& e) {
+      throw HostError(spec.where + ": component '" + spec.name + "' (isolated): " + e.what());
+    }
+  }
+
   // A variable of an FMU that exists but has a type the host does not exchange.
   void refuseIgnored(const Instance& in, const std::string& name, const std::string& context) const {
     const auto it = ignored_.find(in.name);
@@ -237,16 +253,20 @@ class Builder {
   const Scenario& scenario_;
   const PluginRegistry& plugins_;
   const fmi::FmuLog& log_;
+  const IsolationOptions& isolation_;
   std::map<std::string, std::size_t> index_;
   std::map<std::string, std::vector<fmi::IgnoredVariable>> ignored_;  // per FMU instance
 };
 
 }  // namespace
 
-Diagram Diagram::build(const Scenario& scenario, const PluginRegistry& plugins, const fmi::FmuLog& fmuLog) {
+Diagram Diagram::build(const Scenario& scenario, const PluginRegistry& plugins, const fmi::FmuLog& fmuLog,
+                       const IsolationOptions& isolation) {
+  if (!(isolation.callTimeout >= 0.0 && std::isfinite(isolation.callTimeout)))
+    throw HostError("the call time-out of isolated components must be a finite number of seconds >= 0");
   Diagram d;
   d.experiment_ = scenario.experiment;
-  Builder b(scenario, plugins, fmuLog);
+  Builder b(scenario, plugins, fmuLog, isolation);
   b.instantiate(d.instances_);
   b.connect(d.instances_, d.links_);
   b.setParameters(d.instances_, d.links_);

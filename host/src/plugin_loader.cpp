@@ -216,7 +216,11 @@ std::vector<std::string> PluginRegistry::kindNames() const {
 }
 
 std::shared_ptr<Component> PluginRegistry::createComponent(const std::string& kind) const {
-  if (const Plugin* p = pluginForKind(kind)) return p->createComponent(kind);
+  return pluginFor(kind).createComponent(kind);
+}
+
+const Plugin& PluginRegistry::pluginFor(const std::string& kind) const {
+  if (const Plugin* p = pluginForKind(kind)) return *p;
   std::string known;
   for (const auto& k : kindNames()) known += (known.empty() ? "" : ", ") + k;
   std::string message = "unknown component kind '" + kind + "' (known kinds: " + (known.empty() ? "none" : known) + ")";

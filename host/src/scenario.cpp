@@ -166,7 +166,7 @@ ParameterSpec parameter(const std::string& key, std::string text, std::string wh
 ComponentSpec readComponent(const Reader& r, const YAML::Node& n, std::size_t index) {
   const std::string what = "components[" + std::to_string(index) + "]";
   r.expectMap(n, what);
-  r.onlyKeys(n, what, {"name", "kind", "file", "parameters", "parameter_set"});
+  r.onlyKeys(n, what, {"name", "kind", "file", "parameters", "parameter_set", "isolation"});
   ComponentSpec c;
   c.where = r.at(n);
   c.name = r.text(r.required(n, "name", what), what + ".name");
@@ -181,6 +181,13 @@ ComponentSpec readComponent(const Reader& r, const YAML::Node& n, std::size_t in
   if (const YAML::Node set = n["parameter_set"]) {
     c.parameterSet = r.text(set, self + ": parameter_set");
     c.parameterSetWhere = r.at(set);
+  }
+  if (const YAML::Node isolation = n["isolation"]) {
+    const std::string mode = r.text(isolation, self + ": isolation");
+    if (mode != "in-process" && mode != "process")
+      r.fail(isolation, self + ": isolation must be 'in-process' (the default) or 'process' (a worker process of its "
+                               "own), got '" + mode + "'");
+    c.isolation = mode == "process" ? Isolation::process : Isolation::inProcess;
   }
   if (const YAML::Node params = n["parameters"]) {
     r.expectMap(params, self + ": parameters");

@@ -4,15 +4,17 @@ set(MECHSIM_HOST_FIXTURE_DIR ${CMAKE_BINARY_DIR}/tests/host/plugins CACHE INTERN
 set(MECHSIM_HOST_BROKEN_DIR ${CMAKE_BINARY_DIR}/tests/host/broken-plugins CACHE INTERNAL "broken plugin folder")
 set(MECHSIM_HOST_CRASHING_DIR ${CMAKE_BINARY_DIR}/tests/host/crashing-plugins CACHE INTERNAL "plugins that crash loading")
 set(MECHSIM_HOST_HANGING_DIR ${CMAKE_BINARY_DIR}/tests/host/hanging-plugins CACHE INTERNAL "a plugin that hangs loading")
+set(MECHSIM_HOST_MISBEHAVING_DIR ${CMAKE_BINARY_DIR}/tests/host/misbehaving-plugins CACHE INTERNAL "a component that crashes or hangs when asked")
 add_subdirectory(fixtures)
 
 set(sources plugin_loader_test.cpp scenario_errors_test.cpp scenario_parameters_test.cpp master_test.cpp csv_writer_test.cpp
-  islands_test.cpp island_partition_test.cpp thread_choice_test.cpp step_pool_test.cpp plot_test.cpp cli_test.cpp)
+  islands_test.cpp island_partition_test.cpp thread_choice_test.cpp step_pool_test.cpp plot_test.cpp cli_test.cpp
+  isolation_test.cpp)
 if(TARGET mechsim_plugin_blocks)
   list(APPEND sources blocks_scenario_test.cpp)
 endif()
 if(TARGET mechsim_plugin_blocks AND TARGET mechsim_plugin_rus6)
-  list(APPEND sources rus6_loops_test.cpp)
+  list(APPEND sources rus6_loops_test.cpp rus6_isolation_test.cpp)
 endif()
 mechsim_add_gtest(NAME host_tests SOURCES ${sources} LINK mechsim::host)
 add_dependencies(host_tests mechsim_host_fixtures mechsim)
@@ -28,6 +30,7 @@ target_compile_definitions(host_tests PRIVATE
   MECHSIM_HOST_BROKEN_DIR="${MECHSIM_HOST_BROKEN_DIR}"
   MECHSIM_HOST_CRASHING_DIR="${MECHSIM_HOST_CRASHING_DIR}"
   MECHSIM_HOST_HANGING_DIR="${MECHSIM_HOST_HANGING_DIR}"
+  MECHSIM_HOST_MISBEHAVING_DIR="${MECHSIM_HOST_MISBEHAVING_DIR}"
   MECHSIM_BUILD_PLUGIN_DIR="${MECHSIM_PLUGIN_DIR}"
   MECHSIM_BINARY="$<TARGET_FILE:mechsim>"
   MECHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

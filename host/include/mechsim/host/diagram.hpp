@@ -31,11 +31,21 @@ struct RecordedVariable {
   const VariableInfo* variable;  // its type, and an Enumeration's items (owned by the component)
 };
 
+// Which components run in worker processes of their own (host/README.md, "Isolated components").
+struct IsolationOptions {
+  bool everyComponent = false;  // as if every component said `isolation: process` (`mechsim run --isolate`)
+  // s: an isolated component's call that takes longer fails the run and its worker is killed; 0: no
+  // limit (a worker that dies is noticed all the same).
+  double callTimeout = 0.0;
+};
+
 class Diagram {
  public:
   // Components of kind fmu are imported from their files (fmi/import); their loggers write to
-  // `fmuLog` (called from the threads that step them) or nowhere if it is empty.
-  static Diagram build(const Scenario& scenario, const PluginRegistry& plugins, const fmi::FmuLog& fmuLog = {});
+  // `fmuLog` (called from the threads that step them) or nowhere if it is empty. Isolated components
+  // start their worker processes here; the worker ends with the component.
+  static Diagram build(const Scenario& scenario, const PluginRegistry& plugins, const fmi::FmuLog& fmuLog = {},
+                       const IsolationOptions& isolation = {});
 
   const Experiment& experiment() const noexcept { return experiment_; }
   const std::vector<Instance>& instances() const noexcept { return instances_; }

@@ -96,7 +96,9 @@ class PluginRegistry {
   // All kinds, in load order (for "unknown kind" messages and `mechsim list`).
   std::vector<std::string> kindNames() const;
 
-  // A new component of `kind`; throws PluginLoadError naming the known kinds if `kind` is unknown.
+  // The plugin offering `kind`; throws PluginLoadError naming the known kinds if `kind` is unknown.
+  const Plugin& pluginFor(const std::string& kind) const;
+  // A new component of `kind`; throws PluginLoadError as pluginFor does.
   std::shared_ptr<Component> createComponent(const std::string& kind) const;
   // The mechanism of plugin `pluginName`; throws PluginLoadError if unknown or without mechanism.
   std::shared_ptr<Mechanism> createMechanism(const std::string& pluginName) const;

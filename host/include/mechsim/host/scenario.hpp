@@ -30,6 +30,10 @@ struct ParameterSpec {
 // The kind that imports an FMU (`file:` names it) instead of taking a kind from a plugin.
 inline constexpr const char* kFmuKind = "fmu";
 
+// Where a component runs: in the host's process (the default), or in a worker process of its own
+// that a crash or hang of the component cannot take down with the host (host/README.md).
+enum class Isolation { inProcess, process };
+
 struct ComponentSpec {
   std::string name;  // instance name: letters, digits, '_' (no '.', which separates it from variables)
   std::string kind;
@@ -38,6 +42,7 @@ struct ComponentSpec {
   std::optional<std::string> parameterSet;
   std::string parameterSetWhere;
   std::vector<ParameterSpec> parameters;
+  Isolation isolation = Isolation::inProcess;  // `isolation: in-process | process`
   std::string where;
 };
 
