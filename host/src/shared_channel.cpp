@@ -1,6 +1,7 @@
 #include "shared_channel.hpp"
 
 #include <linux/futex.h>
+#include <sched.h>
 #include <sys/mman.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -113,11 +114,20 @@ bool SharedChannel::await(Side me, std::chrono::nanoseconds spin, std::chrono::n
                           const std::function<bool()>& stillWaiting) noexcept {
   Header& h = *header();
   const auto mine = static_cast<std::uint32_t>(me);
+  // A few pauses catch an answer from the other core within a microsecond or two. Then yield: on
+  // a loaded machine the other process often waits for this very core (a futex wake-up puts the
+  // woken task on the waker's core), and spinning on `pause` there for 50 us made a trivial call
+  // cost 150 us (rather than 15 us yielding; IsolationOverhead, 2 cores, 6 compilers running).
+  constexpr unsigned kPauses = 32;
   const auto until = std::chrono::steady_clock::now() + spin;
   for (unsigned n = 1;; ++n) {
     if (h.turn.load(std::memory_order_acquire) == mine) return true;
-    pause();
-    if (n % 64 == 0 && std::chrono::steady_clock::now() >= until) break;
+    if (n <= kPauses) {
+      pause();
+    } else {
+      ::sched_yield();
+      if (std::chrono::steady_clock::now() >= until) break;
+    }
   }
   const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(slice);
   const timespec timeout{static_cast<time_t>(seconds.count()), static_cast<long>((slice - seconds).count())};

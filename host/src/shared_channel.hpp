@@ -1,8 +1,8 @@
 #pragma once
 // A call channel between the host and one worker process: a memfd mapped by both, holding one
 // message at a time (the request, then in the same bytes its answer) and a turn word. Whoever posts
-// flips the turn; the other side spins on it briefly, then sleeps on it as a futex, so that a call
-// costs about a microsecond while both spin and a blocked side is still woken at once. The payload
+// flips the turn; the other side spins on it (a few pauses, then yielding the core), then sleeps on
+// it as a futex, which the poster wakes only if it sleeps. The payload
 // grows on demand (the writer enlarges the file; the reader maps the new size before it reads).
 #include <atomic>
 #include <chrono>
@@ -36,7 +36,8 @@ class SharedChannel {
   // Hands the message to the other side.
   void post(Side from) noexcept;
   // Waits until the other side posts to `me`. Spins for `spin`, then sleeps in slices of `slice`
-  // and calls `stillWaiting` after each: returning false gives up (false is returned).
+  // (0: one sleep until woken) and calls `stillWaiting` after each: returning false gives up (false
+  // is returned).
   bool await(Side me, std::chrono::nanoseconds spin, std::chrono::nanoseconds slice,
              const std::function<bool()>& stillWaiting) noexcept;
 

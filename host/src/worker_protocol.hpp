@@ -25,12 +25,11 @@ enum class Call : std::uint32_t {
 
 const char* callName(Call c) noexcept;
 
-// How long each side spins on the turn word before it sleeps. The host waits for answers: most
-// calls answer within microseconds, a plant's doStep in tens. The worker waits for the next call,
-// which follows within microseconds while the master steps (exchange, records) and can be far away
-// between batches of rows; a blocked worker costs a futex wake-up (tens of microseconds on a VM).
-inline constexpr std::chrono::microseconds kHostSpin{50};
-inline constexpr std::chrono::microseconds kWorkerSpin{50};
+// How long each side spins (yielding) on the turn word before it sleeps: as the master's step pool
+// does, up to 2 ms, so that neither a plant's doStep (tens of microseconds) nor the master's rows
+// between batches put a side to sleep, whose wake-up costs tens of microseconds on a VM.
+inline constexpr std::chrono::microseconds kHostSpin{2000};
+inline constexpr std::chrono::microseconds kWorkerSpin{2000};
 
 // Booleans travel as one byte each (a bool's representation is the ABI's business).
 template <class T>

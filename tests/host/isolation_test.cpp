@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <fstream>
 #include <regex>
 
 #include "host_test_support.hpp"
@@ -47,13 +48,28 @@ const char* kTyped =
     "connections: [src.y0 -> g.u0, x.x -> g.u1, g.y1 -> x.u, a.total -> b.n, a.differs -> b.flag,\n"
     "              a.mode_out -> b.mode_in, a.label_out -> b.label_in, a.last_note -> b.note]\n";
 
-// The scenario's CSV, run with `isolation` on `threads` threads in every step.
-std::string csvOf(const std::string& yaml, const IsolationOptions& isolation, unsigned threads, const fs::path& csv) {
-  Diagram d = Diagram::build(parseScenario(yaml, "s.yaml"), plugins(), {}, isolation);
+// This process's children that run mechsim-worker.
+std::size_t workers() {
+  std::size_t n = 0;
+  for (const auto& task : fs::directory_iterator("/proc/self/task")) {
+    std::ifstream children(task.path() / "children");
+    for (pid_t child; children >> child;)
+      if (readFile(fs::path("/proc") / std::to_string(child) / "comm") == "mechsim-worker\n") ++n;
+  }
+  return n;
+}
+
+// The scenario's CSV, run with `isolation` on `threads` threads in every step; `isolated` workers
+// run while the diagram lives, none after.
+std::string csvOf(const std::string& yaml, const IsolationOptions& isolation, unsigned threads, const fs::path& csv,
+                  std::size_t isolated) {
   {
+    Diagram d = Diagram::build(parseScenario(yaml, "s.yaml"), plugins(), {}, isolation);
+    EXPECT_EQ(workers(), isolated);
     CsvWriter writer(csv);
     runDiagram(d, writer, onThreads(threads));
   }
+  EXPECT_EQ(workers(), 0u);
   return readFile(csv);
 }
 
@@ -66,16 +82,16 @@ IsolationOptions isolateAll(double callTimeout = 0.0) {
 
 TEST(Isolation, ResultsAreBitIdenticalToInProcess) {
   const fs::path dir = scratchDir();
-  const std::string inProcess = csvOf(kTyped, {}, 1, dir / "in.csv");
+  const std::string inProcess = csvOf(kTyped, {}, 1, dir / "in.csv", 0);
   ASSERT_THAT(inProcess, HasSubstr("\"a, \"\"quoted\"\"\""));  // the String column went through
-  EXPECT_EQ(csvOf(kTyped, isolateAll(), 1, dir / "isolated1.csv"), inProcess);
-  EXPECT_EQ(csvOf(kTyped, isolateAll(), 2, dir / "isolated2.csv"), inProcess);
+  EXPECT_EQ(csvOf(kTyped, isolateAll(), 1, dir / "isolated1.csv", 5), inProcess);
+  EXPECT_EQ(csvOf(kTyped, isolateAll(), 2, dir / "isolated2.csv", 5), inProcess);
   // Some isolated, some not, by the scenario's own key.
   std::string mixed = kTyped;
   mixed.replace(mixed.find("kind: fixture.gain"), 18, "kind: fixture.gain, isolation: process");
   mixed.replace(mixed.find("kind: fixture.typed, parameters: {enabled"), 20, "kind: fixture.typed, isolation: process,");
   ASSERT_NE(mixed, kTyped);
-  EXPECT_EQ(csvOf(mixed, {}, 2, dir / "mixed.csv"), inProcess);
+  EXPECT_EQ(csvOf(mixed, {}, 2, dir / "mixed.csv", 2), inProcess);
 }
 
 // The worker answers info, every get/set pair, the lifecycle and save/restore as the component
@@ -84,6 +100,7 @@ TEST(Isolation, EveryCallAnswersAsTheComponentItself) {
   const std::string yaml = "experiment: {stop: 1, step: 0.5}\ncomponents:\n  - {name: t, kind: fixture.typed}\n";
   Diagram local = Diagram::build(parseScenario(yaml, "s.yaml"), plugins());
   Diagram isolated = Diagram::build(parseScenario(yaml, "s.yaml"), plugins(), {}, isolateAll());
+  ASSERT_EQ(workers(), 1u);
   Component& c = *local.instances()[0].component;
   Component& w = *isolated.instances()[0].component;
   ASSERT_EQ(c.info().variables.size(), w.info().variables.size());

@@ -1,9 +1,10 @@
 // The cost of running a component in a worker process (`isolation: process`), side by side with
 // the same run in the host's process, in each iteration:
-//  - IsolationOverhead: one fixture.integrator whose state feeds its own input (x -> u, recorded),
-//    so that each step makes the calls a connected component makes: doStep, getReal (exchange),
-//    setReal, getReal (record). Reports both times per step and their difference, the overhead of
-//    isolation per component and step (aim < 20 us).
+//  - IsolationOverhead: src -> x -> g (fixture.source, .integrator, .gain) with only x isolated, so
+//    that each step makes the calls of a component connected on both sides: doStep, getReal
+//    (exchange), setReal, getReal (record). Reports the times per step with x in the host's process
+//    and isolated, and their difference, the overhead of isolation per component and step (aim
+//    < 20 us).
 //  - Rus6PlantIsolation: the first 0.5 s of scenarios/rus6_tracking.yaml with only the plant
 //    isolated against none; reports both times and their ratio.
 // Workers are started outside the timed part (Diagram::build), as they are once per run.
@@ -35,22 +36,20 @@ double runSeconds(const Scenario& scenario, const IsolationOptions& isolation) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-IsolationOptions everyComponent() {
-  IsolationOptions o;
-  o.everyComponent = true;
-  return o;
-}
-
 void IsolationOverhead(benchmark::State& state) {
-  constexpr int kSteps = 20000;
+  constexpr int kSteps = 10000;
   const Scenario scenario = parseScenario(
       "experiment: {stop: " + std::to_string(kSteps) + ", step: 1}\n"
-      "components: [{name: x, kind: fixture.integrator, parameters: {x0: 1e-3}}]\nconnections: [x.x -> x.u]\n",
-      "loop.yaml");
+      "components:\n  - {name: src, kind: fixture.source, parameters: {slope: 1e-3}}\n"
+      "  - {name: x, kind: fixture.integrator}\n  - {name: g, kind: fixture.gain}\n"
+      "connections: [src.y0 -> x.u, x.x -> g.u0]\n",
+      "chain.yaml");
+  Scenario isolatedX = scenario;
+  isolatedX.components[1].isolation = Isolation::process;
   double local = 0.0, isolated = 0.0;
   for (auto _ : state) {
     local += runSeconds(scenario, {});
-    isolated += runSeconds(scenario, everyComponent());
+    isolated += runSeconds(isolatedX, {});
   }
   const double steps = static_cast<double>(state.iterations()) * kSteps;
   state.counters["in_process_us"] = 1e6 * local / steps;
