@@ -113,9 +113,10 @@ bool IsolatedComponent::awaitAnswer(Call c) {
                            : std::chrono::nanoseconds(kLivenessSlice);
   return channel_.await(SharedChannel::Side::host, worker::kHostSpin, slice, [&] {
     int status = 0;
-    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+    const pid_t ended = ::waitpid(pid_, &status, WNOHANG);
+    if (ended == pid_ || (ended < 0 && errno == ECHILD)) {  // ECHILD: SIGCHLD ignored, so no status is kept
       reaped_ = true;
-      lost(c, endOf(status));
+      lost(c, ended == pid_ ? endOf(status) : "ended");
       return false;
     }
     if (Clock::now() < deadline) return true;

@@ -58,7 +58,7 @@ void putEnum(MessageWriter& w, E e) {
 
 const char* callName(Call c) noexcept {
   switch (c) {
-    case Call::describe: return "info";
+    case Call::describe: return "its start (loading and making the component)";
     case Call::setReal: return "setReal";
     case Call::getReal: return "getReal";
     case Call::setInt64: return "setInt64";
