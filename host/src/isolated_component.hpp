@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mechsim/component.hpp"
@@ -51,8 +52,6 @@ class IsolatedComponent final : public Component {
   Status saveState(ComponentState& state) noexcept override;
   Status restoreState(const ComponentState& state) noexcept override;
   const std::string& lastMessage() const noexcept override { return message_; }
-
-  pid_t pid() const noexcept { return pid_; }
 
  private:
   IsolatedComponent(SharedChannel channel, pid_t pid, double callTimeout, fmi::FmuLog log, std::string instance);
