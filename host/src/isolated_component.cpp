@@ -62,7 +62,11 @@ std::shared_ptr<Component> IsolatedComponent::start(const WorkerTarget& target, 
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error(std::string("cannot start its worker process (fork: ") + std::strerror(errno) + ")");
   if (pid == 0) {
-    ::fcntl(channel.fd(), F_SETFD, 0);  // the worker inherits the channel, and nothing else of ours
+    // The worker inherits the standard streams and the channel, no other descriptor of the host's
+    // (an open CSV, another worker's channel). A kernel without close_range (before 5.11) lets the
+    // others through, which only keeps them open longer.
+    ::close_range(3, ~0u, CLOSE_RANGE_CLOEXEC);
+    ::fcntl(channel.fd(), F_SETFD, 0);
     // The worker ends with the host (with the thread that started it, precisely: the master
     // builds its diagram on the thread that runs it).
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);

@@ -6,7 +6,9 @@
 // leaves them out).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
@@ -49,15 +51,16 @@ const char* kTyped =
     "              a.mode_out -> b.mode_in, a.label_out -> b.label_in, a.last_note -> b.note]\n";
 
 // This process's children that run mechsim-worker.
-std::size_t workers() {
-  std::size_t n = 0;
+std::vector<pid_t> workerPids() {
+  std::vector<pid_t> pids;
   for (const auto& task : fs::directory_iterator("/proc/self/task")) {
     std::ifstream children(task.path() / "children");
     for (pid_t child; children >> child;)
-      if (readFile(fs::path("/proc") / std::to_string(child) / "comm") == "mechsim-worker\n") ++n;
+      if (readFile(fs::path("/proc") / std::to_string(child) / "comm") == "mechsim-worker\n") pids.push_back(child);
   }
-  return n;
+  return pids;
 }
+std::size_t workers() { return workerPids().size(); }
 
 // The scenario's CSV, run with `isolation` on `threads` threads in every step; `isolated` workers
 // run while the diagram lives, none after.
@@ -99,8 +102,15 @@ TEST(Isolation, ResultsAreBitIdenticalToInProcess) {
 TEST(Isolation, EveryCallAnswersAsTheComponentItself) {
   const std::string yaml = "experiment: {stop: 1, step: 0.5}\ncomponents:\n  - {name: t, kind: fixture.typed}\n";
   Diagram local = Diagram::build(parseScenario(yaml, "s.yaml"), plugins());
+  // A descriptor of the host's that is not close-on-exec (as an open CSV) does not reach the worker.
+  const fs::path marker = scratchDir() / "host-only";
+  const int hostOnly = ::open(writeFile(marker, "x").c_str(), O_RDONLY);
+  ASSERT_GE(hostOnly, 0);
   Diagram isolated = Diagram::build(parseScenario(yaml, "s.yaml"), plugins(), {}, isolateAll());
+  ::close(hostOnly);
   ASSERT_EQ(workers(), 1u);
+  for (const auto& fd : fs::directory_iterator(fs::path("/proc") / std::to_string(workerPids()[0]) / "fd"))
+    EXPECT_NE(fs::read_symlink(fd.path()), marker) << fd.path();
   Component& c = *local.instances()[0].component;
   Component& w = *isolated.instances()[0].component;
   ASSERT_EQ(c.info().variables.size(), w.info().variables.size());
