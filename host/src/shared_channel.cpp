@@ -117,7 +117,7 @@ bool SharedChannel::await(Side me, std::chrono::nanoseconds spin, std::chrono::n
   // A few pauses catch an answer from the other core within a microsecond or two. Then yield: on
   // a loaded machine the other process often waits for this very core (a futex wake-up puts the
   // woken task on the waker's core), and spinning on `pause` there for 50 us made a trivial call
-  // cost 150 us (rather than 15 us yielding; IsolationOverhead, 2 cores, 6 compilers running).
+  // cost about 150 us, against 12 to 24 us yielding (IsolationOverhead, 2 cores, load average 6-8).
   constexpr unsigned kPauses = 32;
   const auto until = std::chrono::steady_clock::now() + spin;
   for (unsigned n = 1;; ++n) {
