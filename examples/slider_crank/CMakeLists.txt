@@ -14,7 +14,7 @@ find_package(mechsim 0.1 REQUIRED)
 # lib/mechsim_slider_crank.so in <build>/plugins, hidden symbols except the entry point.
 mechsim_add_plugin(NAME slider_crank
   SOURCES src/parameters.cpp src/kinematics.cpp src/dynamics.cpp src/mechanism.cpp
-          src/plant.cpp src/ik_component.cpp src/inverse_dynamics_component.cpp src/plugin.cpp src/export.cpp
+          src/visuals.cpp src/plant.cpp src/ik_component.cpp src/inverse_dynamics_component.cpp src/plugin.cpp src/export.cpp
   LINK mechsim::core)
 
 # The conformance kit, linked as a library, checks the plugin as a test of this project.

@@ -4,6 +4,8 @@
 // All vectors are Eigen column vectors in the coordinate order the description lists. Orientation
 // task coordinates are Z-Y-Z Euler angles (rad); quaternions in any array are scalar-first (w,x,y,z).
 #include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -56,6 +58,38 @@ struct Outcome {
   static Outcome failure(std::string why, Status s = Status::error) { return {s, std::move(why)}; }
 };
 
+// The visual description (for replays such as `mechsim animate`): the rigid bodies of the mechanism
+// and simple shapes fixed to them. Sizes and placements follow the parameter set in use.
+struct BodyPose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();                  // origin of the frame (m)
+  // Unit quaternion (w,x,y,z) rotating this frame's coordinates into the enclosing frame's: the
+  // world for a body pose, the body for a shape placement.
+  Eigen::Vector4d orientation = Eigen::Vector4d(1.0, 0.0, 0.0, 0.0);
+};
+
+enum class ShapeKind { box, cylinder, sphere, capsule };
+
+struct Shape {
+  ShapeKind kind = ShapeKind::box;
+  // box: edge lengths (x, y, z). cylinder: (radius, radius, length) along the shape's z axis.
+  // capsule: the same, length of the cylindrical part (a hemisphere of the radius caps each end).
+  // sphere: (radius, radius, radius).
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  BodyPose placement;             // the shape's centre frame in the body frame
+  std::uint32_t colour = 0x808080;  // 0xRRGGBB
+};
+
+struct VisualBody {
+  std::string name;    // e.g. "leg3.rod"
+  std::string parent;  // the body it is jointed to, or "world"
+  std::vector<Shape> shapes;
+};
+
+struct VisualDescription {
+  std::vector<VisualBody> bodies;
+  std::size_t traced = 0;  // the body whose path a replay draws (platform, pelvis, slider)
+};
+
 // A DAE F(t, y, y', u) = 0 for IDA in stabilized index-2 (GGL) form, as the mechanism sets it up.
 class DaeModel {
  public:
@@ -103,6 +137,12 @@ class Mechanism {
   virtual Outcome energy(const JointState& joints, double& value) noexcept = 0;
   // The DAE the plant integrates; owned by the mechanism, valid until the next parameter change.
   virtual const DaeModel* dae() noexcept = 0;
+
+  // The bodies and their shapes for the parameter set in use (valid until the next parameter change).
+  virtual const VisualDescription& visuals() const noexcept = 0;
+  // World pose of every body of visuals() (same order) at the joint positions joints.q, from the
+  // mechanism's own forward kinematics. Refuses q that does not close the mechanism's loops.
+  virtual Outcome bodyPoses(const JointState& joints, std::vector<BodyPose>& poses) noexcept = 0;
 
   // Sample task points for conformance checks; the last `rejectedSamples()` must be refused by IK.
   virtual std::vector<TaskState> samples() const = 0;

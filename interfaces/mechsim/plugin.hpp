@@ -13,7 +13,7 @@
 namespace mechsim {
 
 // Bump the major version on any change of layout or virtual functions in interfaces/.
-inline constexpr std::uint32_t kAbiMajor = 2;  // 2: typed variables (Int64, Boolean, String, Enumeration)
+inline constexpr std::uint32_t kAbiMajor = 3;  // 2: typed variables; 3: Mechanism::visuals, bodyPoses
 inline constexpr std::uint32_t kAbiMinor = 0;
 
 struct ComponentKind {

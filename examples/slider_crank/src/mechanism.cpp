@@ -2,6 +2,7 @@
 
 #include "mechsim/core/error.hpp"
 #include "mechsim/sdk/guard.hpp"
+#include "visuals.hpp"
 
 namespace slider_crank {
 
@@ -47,6 +48,7 @@ void SliderCrankMechanism::rebuild(const Parameters& p) {
   auto model = std::make_unique<SliderCrank>(p);  // validates before anything changes
   dae_ = std::make_unique<mechsim::sdk::GglDaeModel>(*model);
   model_ = std::move(model);
+  visuals_ = slider_crank::visuals(p);
 }
 
 Outcome SliderCrankMechanism::useParameterSet(const std::string& name) noexcept {
@@ -128,6 +130,13 @@ Outcome SliderCrankMechanism::energy(const mechsim::JointState& joints, double& 
     require("q", joints.q, 3);
     require("v", joints.v, 3);
     value = model_->energy(joints.q, joints.v);
+  });
+}
+
+Outcome SliderCrankMechanism::bodyPoses(const mechsim::JointState& joints, std::vector<mechsim::BodyPose>& poses) noexcept {
+  return guardOutcome("bodyPoses", [&] {
+    require("q", joints.q, 3);
+    slider_crank::bodyPoses(model_->parameters(), joints.q, poses);
   });
 }
 

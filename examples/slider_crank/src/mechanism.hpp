@@ -25,6 +25,8 @@ class SliderCrankMechanism final : public mechsim::Mechanism {
                                    const Eigen::VectorXd& externalLoad, Eigen::VectorXd& a) noexcept override;
   mechsim::Outcome energy(const mechsim::JointState& joints, double& value) noexcept override;
   const mechsim::DaeModel* dae() noexcept override { return dae_.get(); }
+  const mechsim::VisualDescription& visuals() const noexcept override { return visuals_; }
+  mechsim::Outcome bodyPoses(const mechsim::JointState& joints, std::vector<mechsim::BodyPose>& poses) noexcept override;
   std::vector<mechsim::TaskState> samples() const override;
   int rejectedSamples() const noexcept override { return 2; }
 
@@ -35,6 +37,7 @@ class SliderCrankMechanism final : public mechsim::Mechanism {
   mechsim::MechanismDescription description_;
   std::unique_ptr<SliderCrank> model_;
   std::unique_ptr<mechsim::sdk::GglDaeModel> dae_;
+  mechsim::VisualDescription visuals_;
 };
 
 // Reads the "crank" branch: empty means above; throws InvalidInputError for anything but 0 or 1.

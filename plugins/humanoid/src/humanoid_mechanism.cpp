@@ -4,6 +4,7 @@
 #include "mechsim/core/rotations.hpp"
 #include "mechsim/core/tree_energy.hpp"
 #include "mechsim/core/tree_kinematics.hpp"
+#include "mechsim/humanoid/visuals.hpp"
 #include "mechsim/humanoid/zyz.hpp"
 #include "mechsim/humanoid_plugin/humanoid_component.hpp"
 #include "mechsim/humanoid_plugin/joint_variables.hpp"
@@ -66,6 +67,11 @@ void HumanoidMechanism::rebuild() {
   id_ = std::make_unique<humanoid::HumanoidInverseDynamics>(*model_);
   dae_ = std::make_unique<HumanoidDaeModel>(*model_, stance_);
   data_ = std::make_unique<core::TreeData>(model_->tree());
+  visuals_ = humanoid::visuals(*model_);
+}
+
+Outcome HumanoidMechanism::bodyPoses(const JointState& joints, std::vector<BodyPose>& poses) noexcept {
+  return sdk::guardOutcome("humanoid bodyPoses", [&] { humanoid::bodyPoses(*model_, *data_, joints.q, poses); });
 }
 
 Outcome HumanoidMechanism::useParameterSet(const std::string& name) noexcept {

@@ -6,6 +6,7 @@
 #include "mechsim/rrrur3/forward_dynamics.hpp"
 #include "mechsim/rrrur3/inverse_dynamics.hpp"
 #include "mechsim/rrrur3/thesis_trajectory.hpp"
+#include "mechsim/rrrur3/visuals.hpp"
 #include "mechsim/rrrur3_plugin/rrrur3_component.hpp"
 #include "mechsim/sdk/factory.hpp"
 #include "mechsim/sdk/ggl_dae_model.hpp"
@@ -41,7 +42,8 @@ class ClosedLoopDae {
 
 class Rrrur3Mechanism final : public Mechanism {
  public:
-  Rrrur3Mechanism() : parameters_(Parameters::named("default")), model_(std::make_unique<Model>(parameters_)) {
+  Rrrur3Mechanism()
+      : parameters_(Parameters::named("default")), model_(std::make_unique<Model>(parameters_)), visuals_(rrrur3::visuals(*model_)) {
     d_.name = "rrrur3";
     for (int k = 0; k < 18; ++k) {
       const bool actuated = k % 6 == 1 || k % 6 == 2;
@@ -151,6 +153,11 @@ class Rrrur3Mechanism final : public Mechanism {
     }
   }
 
+  const VisualDescription& visuals() const noexcept override { return visuals_; }
+  Outcome bodyPoses(const JointState& joints, std::vector<BodyPose>& poses) noexcept override {
+    return sdk::guardOutcome("bodyPoses", [&] { rrrur3::bodyPoses(*model_, fixed18(joints.q, "q"), poses); });
+  }
+
   std::vector<TaskState> samples() const override {
     std::vector<TaskState> s;
     const core::QuinticPoseTrajectory path = thesisTrajectory();
@@ -172,12 +179,14 @@ class Rrrur3Mechanism final : public Mechanism {
     auto model = std::make_unique<Model>(p);  // validates before anything changes
     dae_.reset();
     model_ = std::move(model);
+    visuals_ = rrrur3::visuals(*model_);
     parameters_ = p;
   }
 
   MechanismDescription d_;
   Parameters parameters_;
   std::unique_ptr<Model> model_;
+  VisualDescription visuals_;
   Vector6d fe_ = Vector6d::Zero();
   NewtonEulerSolver solver_;
   std::unique_ptr<ClosedLoopDae> dae_;

@@ -10,6 +10,7 @@
 #include "mechsim/rus6/inverse_dynamics.hpp"
 #include "mechsim/rus6/joint_space.hpp"
 #include "mechsim/rus6/thesis_trajectory.hpp"
+#include "mechsim/rus6/visuals.hpp"
 #include "mechsim/rus6_plugin/components.hpp"
 #include "mechsim/sdk/guard.hpp"
 
@@ -226,6 +227,11 @@ class Rus6Mechanism final : public Mechanism {
     return dae_.get();
   }
 
+  const VisualDescription& visuals() const noexcept override { return visuals_; }
+  Outcome bodyPoses(const JointState& joints, std::vector<BodyPose>& poses) noexcept override {
+    return sdk::guardOutcome("rus6 bodyPoses", [&] { rus6::bodyPoses(*model_, joints.q, poses); });
+  }
+
   std::vector<TaskState> samples() const override {
     std::vector<TaskState> s;
     const core::QuinticPoseTrajectory trajectory = rus6::thesisTrajectory();
@@ -245,6 +251,7 @@ class Rus6Mechanism final : public Mechanism {
   void rebuild() {
     dae_.reset();
     model_ = std::make_unique<Model>(parameters_);
+    visuals_ = rus6::visuals(*model_);
   }
 
   rus6::Branch branchOf(const Branch& branch) const {
@@ -279,6 +286,7 @@ class Rus6Mechanism final : public Mechanism {
   rus6::Parameters parameters_;
   std::unique_ptr<Model> model_;
   std::unique_ptr<Dae> dae_;
+  VisualDescription visuals_;
   IkSolution ik_;
 };
 

@@ -30,6 +30,8 @@ class HumanoidMechanism final : public Mechanism {
                           const Eigen::VectorXd& externalLoad, Eigen::VectorXd& a) noexcept override;
   Outcome energy(const JointState& joints, double& value) noexcept override;
   const DaeModel* dae() noexcept override { return dae_.get(); }
+  const VisualDescription& visuals() const noexcept override { return visuals_; }
+  Outcome bodyPoses(const JointState& joints, std::vector<BodyPose>& poses) noexcept override;
   std::vector<TaskState> samples() const override;
   int rejectedSamples() const noexcept override { return 1; }
 
@@ -45,6 +47,7 @@ class HumanoidMechanism final : public Mechanism {
   std::unique_ptr<humanoid::HumanoidInverseDynamics> id_;
   std::unique_ptr<HumanoidDaeModel> dae_;
   std::unique_ptr<core::TreeData> data_;
+  VisualDescription visuals_;
 };
 
 }  // namespace mechsim::humanoid_plugin
