@@ -14,15 +14,50 @@ target_compile_definitions(mechsim_host_plugins PRIVATE MECHSIM_BUILD_PLUGIN_DIR
 # Scenarios, the diagram and its exchange plan, the master and its thread pool, result recording.
 add_library(mechsim_host STATIC
   src/scenario.cpp src/strict_yaml.cpp src/diagram.cpp src/exchange_plan.cpp src/islands.cpp src/island_partition.cpp src/thread_choice.cpp
-  src/master.cpp src/typed_numbers.cpp src/step_pool.cpp src/csv_writer.cpp src/output_guard.cpp src/plot.cpp src/solver_summary.cpp)
+  src/master.cpp src/typed_numbers.cpp src/step_pool.cpp src/csv_writer.cpp src/output_guard.cpp src/plot.cpp src/solver_summary.cpp
+  src/csv_fields.cpp src/result_table.cpp src/replay_setup.cpp src/replay_page.cpp)
 add_library(mechsim::host ALIAS mechsim_host)
 target_link_libraries(mechsim_host PUBLIC mechsim::host_plugins mechsim_fmi_import Threads::Threads
   PRIVATE yaml-cpp mechsim_warnings)
 
+# The replay page of `mechsim animate`: three.js (pinned in replay/package-lock.json) bundled with
+# replay/replay.js by esbuild, inlined into replay/page.html and compiled in. node_modules lives in
+# the build folder (npm ci needs the npm registry once per build folder). Without npm the program
+# is built without the page and `mechsim animate` says so.
+find_program(MECHSIM_NPM npm)
+find_program(MECHSIM_NPX npx)
+if(MECHSIM_NPM AND MECHSIM_NPX)
+  set(replay_src ${CMAKE_CURRENT_SOURCE_DIR}/replay)
+  set(replay_dir ${CMAKE_CURRENT_BINARY_DIR}/replay)
+  file(MAKE_DIRECTORY ${replay_dir})
+  add_custom_command(OUTPUT ${replay_dir}/node_modules/.package-lock.json
+    COMMAND ${CMAKE_COMMAND} -E copy ${replay_src}/package.json ${replay_src}/package-lock.json ${replay_dir}
+    COMMAND ${MECHSIM_NPM} ci --no-audit --no-fund --loglevel=error
+    WORKING_DIRECTORY ${replay_dir}
+    DEPENDS ${replay_src}/package.json ${replay_src}/package-lock.json
+    COMMENT "npm ci: three.js and esbuild for the replay page")
+  add_custom_command(OUTPUT ${replay_dir}/replay_template.cpp
+    COMMAND ${CMAKE_COMMAND} -E copy ${replay_src}/replay.js ${replay_dir}
+    COMMAND ${MECHSIM_NPX} --no-install esbuild replay.js --bundle --minify --format=iife --log-level=warning
+            --outfile=bundle.js
+    COMMAND ${CMAKE_COMMAND} -DPAGE=${replay_src}/page.html -DBUNDLE=${replay_dir}/bundle.js
+            -DOUT=${replay_dir}/replay_template.cpp -P ${replay_src}/inline.cmake
+    WORKING_DIRECTORY ${replay_dir}
+    DEPENDS ${replay_dir}/node_modules/.package-lock.json ${replay_src}/replay.js ${replay_src}/page.html
+            ${replay_src}/inline.cmake
+    COMMENT "Bundling the replay page (three.js + replay.js)")
+  # Generated: one string literal longer than -Wpedantic's 64 KiB, so without mechsim_warnings.
+  add_library(mechsim_replay_template STATIC ${replay_dir}/replay_template.cpp)
+  target_link_libraries(mechsim_host PRIVATE mechsim_replay_template)
+  target_compile_definitions(mechsim_host PRIVATE MECHSIM_REPLAY_PAGE)
+else()
+  message(STATUS "npm not found: mechsim is built without the replay page of `mechsim animate`")
+endif()
+
 # The `mechsim` program.
 add_executable(mechsim
   cli/main.cpp cli/arguments.cpp cli/plugin_options.cpp cli/progress_bar.cpp
-  cli/run_command.cpp cli/warning_log.cpp cli/list_command.cpp cli/describe_command.cpp cli/plot_command.cpp cli/export_fmu_command.cpp)
+  cli/run_command.cpp cli/warning_log.cpp cli/list_command.cpp cli/describe_command.cpp cli/plot_command.cpp cli/animate_command.cpp cli/export_fmu_command.cpp)
 target_link_libraries(mechsim PRIVATE mechsim::host mechsim_fmi_export mechsim_warnings)
 # export-fmu copies the generic FMU binaries (fmi/) from the build.
 add_dependencies(mechsim mechsim_fmu3 mechsim_fmu2)

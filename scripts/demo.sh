@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs missing Debian packages, builds mechsim and runs the main demo scenario, then plots it.
+# Installs missing Debian packages, builds mechsim and runs the main demo scenario, then plots it and
+# writes its 3D replay (one HTML page, open it in a browser) next to the figures.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 jobs=${MECHSIM_JOBS:-2}
@@ -9,6 +10,7 @@ cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$root/build" --target mechsim_runtime -j"$jobs"  # the CLI and the plugins only
 mkdir -p "$root/out"
 results="$root/out/$(basename "${scenario%.yaml}").csv"
-"$root/build/bin/mechsim" run "$scenario" -o "$results"
+replay="${results%.csv}.html"
+"$root/build/bin/mechsim" run "$scenario" -o "$results" --animate "$replay"
 "$root/build/bin/mechsim" plot "$results" -o "$root/out"
-echo "demo: results in $results, figures in $root/out" >&2
+echo "demo: results in $results, figures in $root/out, replay in $replay" >&2

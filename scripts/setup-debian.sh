@@ -10,9 +10,13 @@ packages=(
   libzip-dev libtinyxml2-dev   # FMU archives and modelDescription.xml
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox              # `mechsim plot`
+  nodejs npm               # three.js (pinned in package-lock.json) for the `mechsim animate` page
+  chromium                 # the replay page's browser test (headless)
 )
 missing=()
 for p in "${packages[@]}"; do
+  # NodeSource's nodejs bundles npm and conflicts with Debian's npm package.
+  [[ $p == npm ]] && command -v npm >/dev/null && continue
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if ((${#missing[@]})); then

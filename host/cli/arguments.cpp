@@ -1,5 +1,7 @@
 #include "arguments.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 #include <cstdlib>
 
@@ -63,6 +65,14 @@ unsigned positiveInteger(const Arguments& a, const std::string& option, const st
   if (value.empty() || *end != '\0' || n < 1 || n > 1024)
     a.fail(option + " needs a whole number from 1 to 1024, got '" + value + "'");
   return static_cast<unsigned>(n);
+}
+
+double positiveNumber(const Arguments& a, const std::string& option, const std::string& value) {
+  char* end = nullptr;
+  const double x = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || !(x > 0) || !std::isfinite(x))
+    a.fail(option + " needs a positive number, got '" + value + "'");
+  return x;
 }
 
 }  // namespace mechsim::cli

@@ -37,5 +37,7 @@ class Arguments {
 
 // A positive integer option value, e.g. --threads.
 unsigned positiveInteger(const Arguments& a, const std::string& option, const std::string& value);
+// A positive finite number option value, e.g. --fps.
+double positiveNumber(const Arguments& a, const std::string& option, const std::string& value);
 
 }  // namespace mechsim::cli

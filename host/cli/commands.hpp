@@ -10,6 +10,7 @@ int runCommand(const std::vector<std::string>& args);
 int listCommand(const std::vector<std::string>& args);
 int describeCommand(const std::vector<std::string>& args);
 int plotCommand(const std::vector<std::string>& args);
+int animateCommand(const std::vector<std::string>& args);
 int conformanceCommand(const std::vector<std::string>& args);
 int exportFmuCommand(const std::vector<std::string>& args);
 

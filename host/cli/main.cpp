@@ -23,6 +23,8 @@ const char* kUsage =
     "                       the variables and ports of a component kind or an FMU\n"
     "  plot RESULTS.csv [-o DIR]\n"
     "                       PNG figures of a results file (needs gnuplot)\n"
+    "  animate RESULTS.csv --scenario SCENARIO [-o FILE]\n"
+    "                       a 3D replay of a run as one self-contained HTML page\n"
     "  conformance PLUGIN [--kind KIND] [--junit FILE]\n"
     "                       check a plugin against the mechsim contracts\n"
     "  export-fmu KIND -o FILE.fmu [--fmi-version 3|2] [--parameter-set NAME] [--set p=value]...\n"
@@ -49,7 +51,7 @@ int main(int argc, char** argv) {
   }
   const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
       {"run", &runCommand}, {"list", &listCommand}, {"describe", &describeCommand},
-      {"plot", &plotCommand}, {"conformance", &conformanceCommand}, {"export-fmu", &exportFmuCommand}};
+      {"plot", &plotCommand}, {"animate", &animateCommand}, {"conformance", &conformanceCommand}, {"export-fmu", &exportFmuCommand}};
   const auto command = commands.find(all[0]);
   if (command == commands.end()) {
     std::cerr << "mechsim: unknown command '" << all[0] << "'\n\n" << kUsage;

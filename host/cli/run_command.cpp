@@ -1,6 +1,7 @@
 #include <chrono>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 #include "arguments.hpp"
@@ -9,6 +10,7 @@
 #include "mechsim/host/diagram.hpp"
 #include "mechsim/host/master.hpp"
 #include "mechsim/host/output_guard.hpp"
+#include "mechsim/host/replay.hpp"
 #include "mechsim/host/scenario.hpp"
 #include "mechsim/host/solver_summary.hpp"
 #include "plugin_options.hpp"
@@ -21,7 +23,7 @@ namespace {
 
 const char* kHelp =
     "usage: mechsim run SCENARIO [-o FILE] [--threads N] [--stop T] [--set comp.param=value]...\n"
-    "                   [--plugin-path DIR]...\n"
+    "                   [--animate FILE.html [--fps F]] [--plugin-path DIR]...\n"
     "\n"
     "Runs the scenario file SCENARIO (YAML, see host/README.md) and writes the recorded variables as CSV.\n"
     "\n"
@@ -32,6 +34,8 @@ const char* kHelp =
     "                      degrees; c.parameter_set=NAME selects a named parameter set); repeatable\n"
     "  --plugin-path DIR   search DIR for plugins before MECHSIM_PLUGIN_PATH and the build's folder;\n"
     "                      repeatable\n"
+    "  --animate FILE      also record what a 3D replay needs and write it as FILE, one self-contained\n"
+    "                      HTML page (as `mechsim animate` does; --fps F frames per second, default 60)\n"
     "  --quiet             print errors only (no progress bar, warnings or summary)\n"
     "  --verbose           print every occurrence of a warning, and each component's share of the time\n"
     "\n"
@@ -62,6 +66,12 @@ int runCommand(const std::vector<std::string>& argv) {
   const auto threads = args.option("--threads");
   const auto stop = args.option("--stop");
   const auto overrides = args.options("--set");
+  const auto animate = args.option("--animate");
+  host::ReplayOptions replay;
+  if (const auto fps = args.option("--fps")) {
+    if (!animate) args.fail("--fps is the frame rate of --animate's page");
+    replay.fps = positiveNumber(args, "--fps", *fps);
+  }
   const bool quiet = args.flag("--quiet"), verbose = args.flag("--verbose");
   if (quiet && verbose) args.fail("--quiet and --verbose exclude each other");
   const Verbosity verbosity = quiet ? Verbosity::quiet : verbose ? Verbosity::verbose : Verbosity::normal;
@@ -74,11 +84,17 @@ int runCommand(const std::vector<std::string>& argv) {
   host::Scenario scenario = host::loadScenario(file);
   if (stop) host::applyStop(scenario, *stop);
   for (const auto& o : overrides) host::applyOverride(scenario, o);
+  std::optional<host::ReplaySetup> replaySetup;
+  if (animate) {
+    replaySetup = host::replaySetup(scenario, plugins);
+    host::recordForReplay(scenario, *replaySetup);
+  }
   host::Diagram diagram = host::Diagram::build(scenario, plugins, logFmuMessage);
 
   std::filesystem::path results = output ? *output : scenario.output;
   if (results.empty()) results = std::filesystem::path(file).stem().string() + ".csv";
   host::refuseOutputOverInputs("output", results, host::inputFiles(scenario, plugins));
+  if (animate) host::refuseOutputOverInputs("--animate", *animate, host::inputFiles(scenario, plugins));
   host::CsvWriter csv(results);
   if (!quiet) options.progress = progressBar();
   WarningLog warnings(std::cerr, verbosity);
@@ -94,6 +110,7 @@ int runCommand(const std::vector<std::string>& argv) {
               << ")\n";
     throw;
   }
+  if (animate) host::writeReplayPage(*replaySetup, results, *animate, replay);  // every row is written
   if (quiet) return 0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const double simulated = scenario.experiment.stop - scenario.experiment.start;
@@ -109,6 +126,7 @@ int runCommand(const std::vector<std::string>& argv) {
                 << statistics.componentSeconds[i] << " s in its calls during the steps\n";
   std::cerr << "mechsim run: " << diagram.instances().size() << " components, " << diagram.recorded().size()
             << " recorded variables, results in " << results.string() << "\n";
+  if (animate) std::cerr << "mechsim run: replay in " << *animate << "\n";
   if (options.threads > 1)
     std::cerr << "mechsim run: " << diagram.islands().size() << " independent part(s); " << statistics.parallelSteps
               << " of " << statistics.steps << " steps on more than one thread\n";

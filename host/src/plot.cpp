@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "csv_fields.hpp"
 #include "mechsim/host/error.hpp"
 
 namespace mechsim::host {
@@ -25,21 +26,6 @@ std::string fileSafe(const std::string& s) {
   std::string out;
   for (char c : s) out += std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' ? c : '_';
   return out.empty() ? "1" : out;
-}
-
-// The fields of a CSV line; a field in double quotes may hold commas and doubled quotes (RFC 4180,
-// as the CSV writer writes String values).
-std::vector<std::string> csvFields(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool inQuotes = false;
-  for (std::size_t k = 0; k < line.size(); ++k) {
-    const char c = line[k];
-    if (inQuotes && c == '"' && k + 1 < line.size() && line[k + 1] == '"') fields.back() += line[++k];
-    else if (c == '"') inQuotes = !inQuotes;
-    else if (c == ',' && !inQuotes) fields.emplace_back();
-    else fields.back() += c;
-  }
-  return fields;
 }
 
 }  // namespace

@@ -31,3 +31,18 @@ target_compile_definitions(host_tests PRIVATE
   MECHSIM_BUILD_PLUGIN_DIR="${MECHSIM_PLUGIN_DIR}"
   MECHSIM_BINARY="$<TARGET_FILE:mechsim>"
   MECHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The replay page in headless Chromium (skips if chromium is absent): the host, the in-tree plugins
+# and the slider-crank example's plugin (the conformance kit's correct fixture).
+if(TARGET mechsim_replay_template AND TARGET mechsim_plugin_blocks AND TARGET mechsim_plugin_rus6
+   AND TARGET mechsim_plugin_rrrur3 AND TARGET mechsim_plugin_humanoid AND TARGET mechsim_plugin_conformance_fixture_correct)
+  find_package(ZLIB REQUIRED)
+  add_executable(replay_browser_tests replay/replay_browser_test.cpp replay/headless_chromium.cpp replay/png_image.cpp)
+  target_link_libraries(replay_browser_tests PRIVATE GTest::gtest_main mechsim_test_support mechsim_warnings mechsim::host ZLIB::ZLIB)
+  target_compile_definitions(replay_browser_tests PRIVATE MECHSIM_BINARY="$<TARGET_FILE:mechsim>"
+    MECHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    MECHSIM_SLIDER_CRANK_PLUGIN="$<TARGET_FILE:mechsim_plugin_conformance_fixture_correct>")
+  add_dependencies(replay_browser_tests mechsim mechsim_plugin_blocks mechsim_plugin_rus6 mechsim_plugin_rrrur3
+    mechsim_plugin_humanoid mechsim_plugin_conformance_fixture_correct)
+  gtest_discover_tests(replay_browser_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
