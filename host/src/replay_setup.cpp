@@ -68,7 +68,7 @@ ReplaySetup replaySetup(const Scenario& scenario, const PluginRegistry& plugins)
     std::vector<std::string> coordinates;
     for (const Coordinate& q : m->description().positionCoordinates)
       if (output(info, q.name)) coordinates.push_back(q.name);
-    if (coordinates.size() != m->description().positionCoordinates.size()) continue;
+    if (coordinates.empty() || coordinates.size() != m->description().positionCoordinates.size()) continue;
     configure(*m, c, info);
     ReplayMechanism r{c.name, m, prefixed(c.name, coordinates), prefixed(c.name, pointPort(info, "zmp")), {}};
     if (!r.zmp.empty() && output(info, "zmp.defined")) r.zmpDefined = c.name + ".zmp.defined";

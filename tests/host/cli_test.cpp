@@ -28,7 +28,7 @@ TEST(Cli, HelpOnEveryCommand) {
   const CommandResult top = runMechsim("--help");
   EXPECT_EQ(top.exitCode, 0);
   EXPECT_THAT(top.output, HasSubstr("run SCENARIO"));
-  for (const char* command : {"run", "list", "describe", "plot", "conformance"}) {
+  for (const char* command : {"run", "list", "describe", "plot", "animate", "conformance"}) {
     const CommandResult r = runMechsim(std::string(command) + " --help");
     EXPECT_EQ(r.exitCode, 0) << command << ": " << r.output;
     EXPECT_THAT(r.output, HasSubstr(std::string("mechsim ") + command)) << command;
@@ -47,6 +47,23 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(threads.exitCode, 2);
   EXPECT_THAT(threads.output, HasSubstr("--threads needs a whole number"));
   EXPECT_EQ(runMechsim("list --bogus").exitCode, 2);
+}
+
+TEST(Cli, AnimateNeedsTheScenarioAndAMechanismToDraw) {
+  const fs::path dir = scratchDir();
+  const fs::path scenario = writeFile(dir / "s.yaml", kScenario);
+  const CommandResult noScenario = runMechsim("animate '" + (dir / "r.csv").string() + "'" + kPlugins);
+  EXPECT_EQ(noScenario.exitCode, 2);
+  EXPECT_THAT(noScenario.output, HasSubstr("--scenario SCENARIO is needed"));
+  const CommandResult fps = runMechsim("run '" + scenario.string() + "' --animate x.html --fps 0" + kPlugins);
+  EXPECT_EQ(fps.exitCode, 2);
+  EXPECT_THAT(fps.output, HasSubstr("--fps needs a positive number, got '0'"));
+  // The fixture plugin's mechanism has no coordinates: no component of the scenario can be drawn.
+  const CommandResult nothing =
+      runMechsim("run '" + scenario.string() + "' -o '" + (dir / "r.csv").string() + "' --animate '" + (dir / "r.html").string() + "'" + kPlugins);
+  EXPECT_EQ(nothing.exitCode, 1);
+  EXPECT_THAT(nothing.output, HasSubstr("nothing to animate: no component outputs the joint coordinates of a mechanism"));
+  EXPECT_FALSE(fs::exists(dir / "r.html"));
 }
 
 TEST(Cli, RunWritesCsvAndThreadCountDoesNotChangeIt) {

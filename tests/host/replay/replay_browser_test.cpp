@@ -3,8 +3,10 @@
 //   - the page reports no error (uncaught errors and console.error land in #mechsim-errors) and
 //     shows no failure message;
 //   - screenshots at ?t=T1 and ?t=T2 are not blank and differ from each other;
-//   - the traced body (platform, pelvis, slider) the page draws at T1 (#mechsim-drawn, read with
-//     --dump-dom) is where the plant's own recorded pose output says, at the row of T1.
+//   - the traced body (platform, pelvis, slider) the page draws at T1 (#mechsim-drawn, which the page
+//     fills from window.mechsim.poseAt, read with --dump-dom) is where the plant's own recorded pose
+//     output says, at the row of T1.
+// One browser run per time does both the DOM dump and the screenshot.
 // Skips, saying so, if Chromium is not installed.
 #include <gtest/gtest.h>
 
@@ -83,13 +85,22 @@ TEST_P(ReplayInBrowser, DrawsTheRecordedMotion) {
   const auto r = mechsim::test::runCommand(run);
   ASSERT_EQ(r.exitCode, 0) << run << "\n" << r.output;
 
-  const BrowserRun dom = runChromium(chromium, {"--dump-dom", "--virtual-time-budget=3000"}, fileUrl(page, c.t1),
-                                     dir / "profile-dom", kBrowserTimeout);
-  ASSERT_FALSE(dom.timedOut) << "chromium --dump-dom did not finish in " << kBrowserTimeout.count() << " s";
-  ASSERT_EQ(dom.exitCode, 0) << dom.output;
-  EXPECT_EQ(elementText(dom.output, "pre", "mechsim-errors"), "");
-  EXPECT_EQ(elementText(dom.output, "div", "message"), "");
-  std::istringstream drawn(elementText(dom.output, "pre", "mechsim-drawn"));
+  std::vector<Image> shots;
+  std::string drawnAtT1;
+  for (double t : {c.t1, c.t2}) {
+    const fs::path png = dir / ("t" + std::to_string(shots.size()) + ".png");
+    const BrowserRun b = runChromium(chromium, {"--dump-dom", "--screenshot=" + png.string(), "--virtual-time-budget=3000"},
+                                     fileUrl(page, t), dir / "profile", kBrowserTimeout);
+    ASSERT_FALSE(b.timedOut) << "chromium did not finish in " << kBrowserTimeout.count() << " s";
+    ASSERT_EQ(b.exitCode, 0) << b.output;
+    EXPECT_EQ(elementText(b.output, "pre", "mechsim-errors"), "") << "t = " << t;
+    EXPECT_EQ(elementText(b.output, "div", "message"), "") << "t = " << t;
+    if (shots.empty()) drawnAtT1 = elementText(b.output, "pre", "mechsim-drawn");
+    shots.push_back(readPng(png));
+    // The ground grid alone covers a few percent; the mechanism and the panel more.
+    EXPECT_GT(nonBackground(shots.back()), 0.05) << "screenshot at t = " << t << " is (nearly) blank: " << png;
+  }
+  std::istringstream drawn(drawnAtT1);
   bool found = false;
   for (std::string line; std::getline(drawn, line);) {
     std::istringstream fields(line);
@@ -113,19 +124,7 @@ TEST_P(ReplayInBrowser, DrawsTheRecordedMotion) {
       EXPECT_NEAR(x[axis], expected, kPositionTolerance) << c.body << " axis " << axis;
     }
   }
-  EXPECT_TRUE(found) << "the page drew no body '" << c.body << "' of '" << c.instance << "':\n" << dom.output.substr(0, 2000);
-
-  std::vector<Image> shots;
-  for (double t : {c.t1, c.t2}) {
-    const fs::path png = dir / ("t" + std::to_string(shots.size()) + ".png");
-    const BrowserRun shot = runChromium(chromium, {"--screenshot=" + png.string(), "--virtual-time-budget=3000"},
-                                        fileUrl(page, t), dir / "profile-shot", kBrowserTimeout);
-    ASSERT_FALSE(shot.timedOut) << "chromium --screenshot did not finish in " << kBrowserTimeout.count() << " s";
-    ASSERT_EQ(shot.exitCode, 0) << shot.output;
-    shots.push_back(readPng(png));
-    // The ground grid alone covers a few percent; the mechanism and the panel more.
-    EXPECT_GT(nonBackground(shots.back()), 0.05) << "screenshot at t = " << t << " is (nearly) blank: " << png;
-  }
+  EXPECT_TRUE(found) << "the page drew no body '" << c.body << "' of '" << c.instance << "':\n" << drawnAtT1;
   ASSERT_EQ(shots[0].pixels.size(), shots[1].pixels.size());
   EXPECT_GT(pixelShare(shots[0], shots[1], true), 0.001) << "the screenshots at " << c.t1 << " s and " << c.t2 << " s are the same";
 }
