@@ -87,7 +87,7 @@ int runCommand(const std::vector<std::string>& argv) {
   std::optional<host::ReplaySetup> replaySetup;
   if (animate) {
     replaySetup = host::replaySetup(scenario, plugins);
-    host::recordForReplay(scenario, *replaySetup);
+    host::recordForReplay(scenario, *replaySetup, plugins);
   }
   host::Diagram diagram = host::Diagram::build(scenario, plugins, logFmuMessage);
 

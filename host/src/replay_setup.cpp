@@ -90,13 +90,26 @@ std::vector<std::string> replayColumns(const ReplaySetup& setup) {
   return columns;
 }
 
-void recordForReplay(Scenario& scenario, const ReplaySetup& setup) {
+void recordForReplay(Scenario& scenario, const ReplaySetup& setup, const PluginRegistry& plugins) {
   if (scenario.records.empty()) return;
   std::vector<std::string> needed = replayColumns(setup);
   for (const auto& m : setup.mechanisms)
     if (!m.zmpDefined.empty()) needed.push_back(m.zmpDefined);
+  // What the list records already: whole components, variables, and the elements of its ports.
   std::set<std::string> listed;
-  for (const auto& r : scenario.records) listed.insert(r.target);
+  for (const auto& r : scenario.records) {
+    listed.insert(r.target);
+    const std::string instance = r.target.substr(0, r.target.find('.'));
+    const auto c = std::find_if(scenario.components.begin(), scenario.components.end(),
+                                [&](const ComponentSpec& x) { return x.name == instance; });
+    if (c == scenario.components.end() || c->kind == kFmuKind || !plugins.pluginForKind(c->kind)) continue;
+    const ComponentInfo info = plugins.createComponent(c->kind)->info();
+    for (const Port& port : info.ports)
+      if (instance + "." + port.name == r.target)
+        for (ValueRef ref : port.elements)
+          for (const auto& v : info.variables)
+            if (v.valueRef == ref) listed.insert(instance + "." + v.name);
+  }
   for (const auto& n : needed)
     if (!listed.count(n) && !listed.count(n.substr(0, n.find('.')))) scenario.records.push_back({n, "--animate"});
 }

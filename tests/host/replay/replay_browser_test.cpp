@@ -7,9 +7,11 @@
 //     fills from window.mechsim.poseAt, read with --dump-dom) is where the plant's own recorded pose
 //     output says, at the row of T1.
 // One browser run per time does both the DOM dump and the screenshot.
-// Skips, saying so, if Chromium is not installed.
+// Before that, the run's results hold no column twice (--animate adds only what is not recorded).
+// Skips the browser part, saying so, if Chromium is not installed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -74,8 +76,6 @@ double nonBackground(const Image& image) {
 class ReplayInBrowser : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ReplayInBrowser, DrawsTheRecordedMotion) {
-  const fs::path chromium = findChromium();
-  if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (scripts/setup-debian.sh installs it): browser test skipped";
   const Case& c = GetParam();
   const fs::path dir = mechsim::test::scratchDir("mechsim_replay_browser");
   const fs::path csv = dir / "run.csv", page = dir / "run.html";
@@ -84,6 +84,12 @@ TEST_P(ReplayInBrowser, DrawsTheRecordedMotion) {
                           "' --fps 20" + c.plugins;
   const auto r = mechsim::test::runCommand(run);
   ASSERT_EQ(r.exitCode, 0) << run << "\n" << r.output;
+  // --animate adds only the columns the scenario's record list does not hold (also through a port).
+  std::vector<std::string> columns = host::resultColumnNames(csv);
+  std::sort(columns.begin(), columns.end());
+  EXPECT_EQ(std::adjacent_find(columns.begin(), columns.end()), columns.end()) << "a column recorded twice";
+  const fs::path chromium = findChromium();
+  if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (scripts/setup-debian.sh installs it): browser test skipped";
 
   std::vector<Image> shots;
   std::string drawnAtT1;

@@ -42,8 +42,9 @@ ReplaySetup replaySetup(const Scenario& scenario, const PluginRegistry& plugins)
 // Every results column the page reads: the coordinates and paths, and the ZMP (without zmp.defined).
 std::vector<std::string> replayColumns(const ReplaySetup& setup);
 // Adds a record entry for every column of replayColumns (and zmp.defined) the scenario's record list
-// does not already hold; a scenario that records every output (no record list) is left alone.
-void recordForReplay(Scenario& scenario, const ReplaySetup& setup);
+// does not already hold (as a variable, an element of a listed port or of a listed component); a
+// scenario that records every output (no record list) is left alone.
+void recordForReplay(Scenario& scenario, const ReplaySetup& setup, const PluginRegistry& plugins);
 
 struct ReplayOptions {
   double fps = 60.0;                 // frames per simulated second (the rows are subsampled)
