@@ -51,6 +51,33 @@ function line(points, colour, dashed) {
   return l;
 }
 
+// The ZMP and the support polygon lie on the ground under the feet: drawn over the bodies.
+function overlay(material) {
+  material.depthTest = false;
+  material.transparent = true;
+  return material;
+}
+
+// A sole corner within this height (m) of the ground counts as lying on it.
+const kGround = 2e-3;
+
+// Andrew's monotone chain: the convex hull of points in the x-y plane, counter-clockwise.
+function convexHull(points) {
+  const p = points.slice().sort((a, b) => a.x - b.x || a.y - b.y);
+  if (p.length < 3) return p;
+  const cross = (o, a, b) => (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  const half = (list) => {
+    const h = [];
+    for (const q of list) {
+      while (h.length >= 2 && cross(h[h.length - 2], h[h.length - 1], q) <= 0) h.pop();
+      h.push(q);
+    }
+    h.pop();
+    return h;
+  };
+  return half(p).concat(half(p.slice().reverse()));
+}
+
 function start(d) {
   const n = d.times.length;
   let renderer;
@@ -94,10 +121,33 @@ function start(d) {
   }
   for (const p of d.paths || []) scene.add(line(p.points, 0xd1402f, true));
   const zmp = d.mechanisms.filter((m) => m.zmp).map((m) => {
-    const dot = new THREE.Mesh(new THREE.SphereGeometry(size / 120, 16, 10), new THREE.MeshBasicMaterial({ color: 0xc0188c }));
+    const dot = new THREE.Mesh(new THREE.SphereGeometry(size / 120, 16, 10), overlay(new THREE.MeshBasicMaterial({ color: 0xc0188c })));
+    dot.renderOrder = 1;
     scene.add(dot);
     return { m, dot };
   });
+
+  // The support polygon: the convex hull of the sole faces' corners that lie on the ground.
+  const soles = [];
+  d.mechanisms.forEach((m, i) => m.bodies.forEach((b, k) => b.shapes.forEach((s, j) => {
+    if (s.sole) soles.push({ mesh: groups[i][k].children[j], half: new THREE.Vector3(s.size[0] / 2, s.size[1] / 2, s.size[2] / 2) });
+  })));
+  const support = new THREE.LineLoop(new THREE.BufferGeometry(), overlay(new THREE.LineBasicMaterial({ color: 0xc0188c })));
+  support.renderOrder = 1;
+  scene.add(support);
+  const updateSupport = () => {
+    const onGround = [];
+    for (const { mesh, half } of soles) {
+      mesh.updateWorldMatrix(true, false);
+      for (const [x, y] of [[-1, -1], [1, -1], [1, 1], [-1, 1]]) {
+        const c = new THREE.Vector3(x * half.x, y * half.y, -half.z).applyMatrix4(mesh.matrixWorld);
+        if (Math.abs(c.z) < kGround) onGround.push(c);
+      }
+    }
+    const hull = convexHull(onGround);
+    support.visible = hull.length >= 3;
+    support.geometry.setFromPoints(hull.map((p) => new THREE.Vector3(p.x, p.y, 0.001)));
+  };
 
   const camera = new THREE.PerspectiveCamera(45, 1, size / 200, size * 50);
   camera.up.set(0, 0, 1);
@@ -162,6 +212,7 @@ function start(d) {
       dot.visible = !m.zmpDefined || m.zmpDefined[f] > 0;
       dot.position.fromArray(m.zmp.slice(3 * f, 3 * f + 3));
     }
+    updateSupport();
     for (const { s, cell } of cells) cell.textContent = `${Number(s.values[f]).toPrecision(5)} ${s.unit}`;
     $("clock").textContent = `t = ${t.toFixed(3)} s`;
     slider.value = t;

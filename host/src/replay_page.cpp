@@ -91,7 +91,7 @@ void writeMechanism(std::ostringstream& os, const ReplayMechanism& m, const Resu
       numbers(os, s.placement.position, 6);
       os << ",\"q\":";
       numbers(os, s.placement.orientation, 6);
-      os << ",\"colour\":" << s.colour << "}";
+      os << ",\"colour\":" << s.colour << (s.sole ? ",\"sole\":true" : "") << "}";
     }
     os << "]}";
   }

@@ -77,6 +77,8 @@ struct Shape {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   BodyPose placement;             // the shape's centre frame in the body frame
   std::uint32_t colour = 0x808080;  // 0xRRGGBB
+  // A box whose −z face is a sole: where it lies on the ground it is part of the support polygon.
+  bool sole = false;
 };
 
 struct VisualBody {

@@ -19,9 +19,12 @@ void addSoles(const HumanoidModel& model, Side s, VisualDescription& v) {
   auto& foot = v.bodies[static_cast<std::size_t>(leg.foot)].shapes;
   foot.push_back(core::box({(p.x1413 - p.soleHeel) / 2, 0, -p.z1312 / 2}, {p.x1413 + p.soleHeel, width, p.z1312},
                            core::kActuatedColour));
-  if (toeLength > 0)
-    v.bodies[static_cast<std::size_t>(leg.toes)].shapes.push_back(
-        core::box({toeLength / 2, 0, p.z1312 / 2}, {toeLength, width, p.z1312}, core::kActuatedColour));
+  foot.back().sole = true;
+  if (toeLength > 0) {
+    auto& toes = v.bodies[static_cast<std::size_t>(leg.toes)].shapes;
+    toes.push_back(core::box({toeLength / 2, 0, p.z1312 / 2}, {toeLength, width, p.z1312}, core::kActuatedColour));
+    toes.back().sole = true;
+  }
 }
 
 }  // namespace

@@ -72,6 +72,7 @@ TEST(HumanoidVisuals, SolesFollowTheParameters) {
   ASSERT_FALSE(foot.empty());
   const Shape& sole = foot.back();
   EXPECT_EQ(sole.kind, ShapeKind::box);
+  EXPECT_TRUE(sole.sole);
   EXPECT_DOUBLE_EQ(sole.size.x(), 0.15 + 0.07);  // heel to the toe joint x_1413
   EXPECT_DOUBLE_EQ(sole.placement.position.x(), (0.15 - 0.07) / 2);
   JointState j;

@@ -1,8 +1,8 @@
 #pragma once
 // The visual description of the humanoid (interfaces/mechsim/mechanism.hpp): one visual body per
 // tree body (humanoid.md §4, bodyNames() order), each drawn as the bones from its origin to its
-// children's joints, with boxes for the pelvis, the soles (the sole rectangle of the parameters)
-// and a head on the upper torso; sizes from the parameter set.
+// children's joints, with boxes for the pelvis, the soles (the sole rectangle of the parameters,
+// marked Shape::sole) and a head on the upper torso; sizes from the parameter set.
 #include <vector>
 
 #include "mechsim/core/kinematic_tree.hpp"
