@@ -1,5 +1,7 @@
 #include "arguments.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -67,13 +69,13 @@ unsigned positiveInteger(const Arguments& a, const std::string& option, const st
   return static_cast<unsigned>(n);
 }
 
-double positiveSeconds(const Arguments& a, const std::string& option, const std::string& value) {
+double positiveNumber(const Arguments& a, const std::string& option, const std::string& value) {
   char* end = nullptr;
   errno = 0;
-  const double s = std::strtod(value.c_str(), &end);
-  if (value.empty() || *end != '\0' || errno != 0 || !std::isfinite(s) || s <= 0.0)
-    a.fail(option + " needs a time in seconds > 0, got '" + value + "'");
-  return s;
+  const double x = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || errno != 0 || !std::isfinite(x) || !(x > 0))
+    a.fail(option + " needs a positive number, got '" + value + "'");
+  return x;
 }
 
 }  // namespace mechsim::cli
