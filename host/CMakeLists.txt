@@ -14,7 +14,8 @@ target_compile_definitions(mechsim_host_plugins PRIVATE MECHSIM_BUILD_PLUGIN_DIR
 # Scenarios, the diagram and its exchange plan, the master and its thread pool, result recording.
 add_library(mechsim_host STATIC
   src/scenario.cpp src/strict_yaml.cpp src/diagram.cpp src/exchange_plan.cpp src/islands.cpp src/island_partition.cpp src/thread_choice.cpp
-  src/master.cpp src/typed_numbers.cpp src/step_pool.cpp src/csv_writer.cpp src/output_guard.cpp src/plot.cpp src/solver_summary.cpp)
+  src/master.cpp src/typed_numbers.cpp src/step_pool.cpp src/csv_writer.cpp src/output_guard.cpp src/plot.cpp src/solver_summary.cpp
+  src/yaml_reader.cpp src/sweep.cpp src/sweep_metrics.cpp)
 add_library(mechsim::host ALIAS mechsim_host)
 target_link_libraries(mechsim_host PUBLIC mechsim::host_plugins mechsim_fmi_import Threads::Threads
   PRIVATE yaml-cpp mechsim_warnings)

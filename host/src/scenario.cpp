@@ -12,6 +12,7 @@
 
 #include "mechsim/host/error.hpp"
 #include "strict_yaml.hpp"
+#include "yaml_reader.hpp"
 
 namespace mechsim::host {
 
@@ -59,69 +60,7 @@ bool validInstanceName(const std::string& name) {
   return true;
 }
 
-// Parses a whole string as a finite double; false otherwise.
-bool parseDouble(const std::string& s, double& value) {
-  if (s.empty()) return false;
-  errno = 0;
-  char* end = nullptr;
-  value = std::strtod(s.c_str(), &end);
-  return errno == 0 && end == s.c_str() + s.size() && std::isfinite(value);
-}
-
-// Reads one scenario document; every message starts with "file:line:".
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  std::string at(const YAML::Node& n) const { return file_ + ":" + std::to_string(n.Mark().line + 1); }
-  std::string at(const YAML::Mark& m) const { return file_ + ":" + std::to_string(m.line + 1); }
-
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
-    throw HostError(at(n) + ": " + what);
-  }
-
-  void expectMap(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsMap()) fail(n, what + " must be a mapping of keys to values");
-  }
-  void expectSequence(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsSequence()) fail(n, what + " must be a list (YAML sequence)");
-  }
-
-  // Refuses keys other than `allowed`, so that a misspelt key is not silently ignored.
-  void onlyKeys(const YAML::Node& map, const std::string& what, const std::set<std::string>& allowed) const {
-    for (const auto& kv : map) {
-      const std::string key = kv.first.Scalar();
-      if (allowed.count(key) == 0) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, what + ": unknown key '" + key + "' (expected one of: " + list + ")");
-      }
-    }
-  }
-
-  YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& what) const {
-    YAML::Node n = map[key];
-    if (!n) fail(map, what + ": missing key '" + key + "'");
-    return n;
-  }
-
-  std::string text(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsScalar() || n.Scalar().empty()) fail(n, what + " must be a non-empty string");
-    return n.Scalar();
-  }
-
-  double number(const YAML::Node& n, const std::string& what) const {
-    double value = 0.0;
-    if (!n.IsScalar() || !parseDouble(n.Scalar(), value))
-      fail(n, what + " must be a finite number, got '" + (n.IsScalar() ? n.Scalar() : std::string("a collection")) + "'");
-    return value;
-  }
-
- private:
-  std::string file_;
-};
-
-Experiment readExperiment(const Reader& r, const YAML::Node& n) {
+Experiment readExperiment(const YamlReader& r, const YAML::Node& n) {
   r.expectMap(n, "experiment");
   r.onlyKeys(n, "experiment", {"start", "stop", "step", "tolerance"});
   Experiment e;
@@ -163,7 +102,7 @@ ParameterSpec parameter(const std::string& key, std::string text, std::string wh
   return p;
 }
 
-ComponentSpec readComponent(const Reader& r, const YAML::Node& n, std::size_t index) {
+ComponentSpec readComponent(const YamlReader& r, const YAML::Node& n, std::size_t index) {
   const std::string what = "components[" + std::to_string(index) + "]";
   r.expectMap(n, what);
   r.onlyKeys(n, what, {"name", "kind", "file", "parameters", "parameter_set"});
@@ -199,7 +138,7 @@ ComponentSpec readComponent(const Reader& r, const YAML::Node& n, std::size_t in
   return c;
 }
 
-ConnectionSpec readConnection(const Reader& r, const YAML::Node& n, std::size_t index) {
+ConnectionSpec readConnection(const YamlReader& r, const YAML::Node& n, std::size_t index) {
   const std::string what = "connections[" + std::to_string(index) + "]";
   const std::string s = r.text(n, what);
   const auto arrow = s.find("->");
@@ -213,7 +152,7 @@ ConnectionSpec readConnection(const Reader& r, const YAML::Node& n, std::size_t 
   return c;
 }
 
-Scenario readScenario(const Reader& r, const YAML::Node& root, const std::string& file) {
+Scenario readScenario(const YamlReader& r, const YAML::Node& root, const std::string& file) {
   if (!root.IsMap()) throw HostError(file + ":1: a scenario must be a mapping with keys experiment, components, ...");
   r.onlyKeys(root, "scenario", {"experiment", "components", "connections", "record", "output"});
   Scenario s;
@@ -252,27 +191,14 @@ Scenario readScenario(const Reader& r, const YAML::Node& root, const std::string
 Scenario parseScenario(const std::string& text, const std::string& fileName) {
   const YAML::Node root = loadStrictYaml(text, fileName);
   try {
-    return readScenario(Reader(fileName), root, fileName);
+    return readScenario(YamlReader(fileName), root, fileName);
   } catch (const YAML::Exception& e) {  // e.g. a key that is itself a collection
     throw HostError(fileName + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
 }
 
 Scenario loadScenario(const std::filesystem::path& file) {
-  // Not /dev/zero, a pipe or a folder: a regular file of a size a scenario can have.
-  constexpr std::uintmax_t kMaxScenarioBytes = 16u << 20;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw HostError("scenario file '" + file.string() + "' " +
-                    (std::filesystem::exists(file, ec) ? "is not a regular file" : "does not exist"));
-  if (const std::uintmax_t size = std::filesystem::file_size(file, ec); !ec && size > kMaxScenarioBytes)
-    throw HostError("scenario file '" + file.string() + "' has " + std::to_string(size) +
-                    " bytes, more than the 16 MiB a scenario may have");
-  std::ifstream in(file);
-  if (!in) throw HostError("scenario file '" + file.string() + "' cannot be opened");
-  std::stringstream text;
-  text << in.rdbuf();
-  Scenario s = parseScenario(text.str(), file.string());
+  Scenario s = parseScenario(readYamlFile(file, "scenario file"), file.string());
   s.file = file;
   return s;
 }

@@ -7,7 +7,8 @@ set(MECHSIM_HOST_HANGING_DIR ${CMAKE_BINARY_DIR}/tests/host/hanging-plugins CACH
 add_subdirectory(fixtures)
 
 set(sources plugin_loader_test.cpp scenario_errors_test.cpp scenario_parameters_test.cpp master_test.cpp csv_writer_test.cpp
-  islands_test.cpp island_partition_test.cpp thread_choice_test.cpp step_pool_test.cpp plot_test.cpp cli_test.cpp)
+  islands_test.cpp island_partition_test.cpp thread_choice_test.cpp step_pool_test.cpp plot_test.cpp cli_test.cpp
+  sweep_file_test.cpp sweep_cases_test.cpp sweep_metrics_test.cpp)
 if(TARGET mechsim_plugin_blocks)
   list(APPEND sources blocks_scenario_test.cpp)
 endif()

@@ -369,7 +369,7 @@ TEST(ScenarioErrors, ScenarioFileThatIsNotOne) {
            {"/dev/zero", "is not a regular file"},
            {dir, "is not a regular file"},
            {dir / "missing.yaml", "does not exist"},
-           {big, "has 16777217 bytes, more than the 16 MiB a scenario may have"}}) {
+           {big, "has 16777217 bytes, more than the 16 MiB it may have"}}) {
     try {
       loadScenario(file);
       ADD_FAILURE() << file << " accepted";
