@@ -27,6 +27,8 @@ find_package(Threads REQUIRED)
 # libzip-dev does not install, so find_package(libzip) fails.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+# Sweep results (libhdf5-dev): the serial library by name, since hdf5.pc may point at an MPI build.
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
 find_package(tinyxml2 REQUIRED)  # modelDescription.xml
 
 # Warnings for project targets only (dependencies are found as SYSTEM includes).

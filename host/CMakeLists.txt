@@ -15,15 +15,16 @@ target_compile_definitions(mechsim_host_plugins PRIVATE MECHSIM_BUILD_PLUGIN_DIR
 add_library(mechsim_host STATIC
   src/scenario.cpp src/strict_yaml.cpp src/diagram.cpp src/exchange_plan.cpp src/islands.cpp src/island_partition.cpp src/thread_choice.cpp
   src/master.cpp src/typed_numbers.cpp src/step_pool.cpp src/csv_writer.cpp src/output_guard.cpp src/plot.cpp src/solver_summary.cpp
-  src/yaml_reader.cpp src/sweep.cpp src/sweep_metrics.cpp)
+  src/yaml_reader.cpp src/sweep.cpp src/sweep_metrics.cpp src/sweep_case.cpp src/sweep_results.cpp src/hdf5_file.cpp)
 add_library(mechsim::host ALIAS mechsim_host)
 target_link_libraries(mechsim_host PUBLIC mechsim::host_plugins mechsim_fmi_import Threads::Threads
-  PRIVATE yaml-cpp mechsim_warnings)
+  PRIVATE yaml-cpp PkgConfig::HDF5 mechsim_warnings)
 
 # The `mechsim` program.
 add_executable(mechsim
   cli/main.cpp cli/arguments.cpp cli/plugin_options.cpp cli/progress_bar.cpp
-  cli/run_command.cpp cli/warning_log.cpp cli/list_command.cpp cli/describe_command.cpp cli/plot_command.cpp cli/export_fmu_command.cpp)
+  cli/run_command.cpp cli/warning_log.cpp cli/list_command.cpp cli/describe_command.cpp cli/plot_command.cpp cli/export_fmu_command.cpp
+  cli/sweep_command.cpp cli/case_processes.cpp cli/slurm_submission.cpp)
 target_link_libraries(mechsim PRIVATE mechsim::host mechsim_fmi_export mechsim_warnings)
 # export-fmu copies the generic FMU binaries (fmi/) from the build.
 add_dependencies(mechsim mechsim_fmu3 mechsim_fmu2)

@@ -8,6 +8,8 @@ packages=(
   libboost-dev libboost-filesystem-dev   # Boost.DLL (header-only) + Filesystem 1.74
   libyaml-cpp-dev          # scenario files
   libzip-dev libtinyxml2-dev   # FMU archives and modelDescription.xml
+  libhdf5-dev              # `mechsim sweep` results
+  slurm-wlm munge          # the Slurm test of `mechsim sweep --slurm` (a one-node cluster on localhost)
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox              # `mechsim plot`
   clang libclang-rt-14-dev # libFuzzer and its sanitizer runtimes (scripts/fuzz.sh)

@@ -12,5 +12,6 @@ int describeCommand(const std::vector<std::string>& args);
 int plotCommand(const std::vector<std::string>& args);
 int conformanceCommand(const std::vector<std::string>& args);
 int exportFmuCommand(const std::vector<std::string>& args);
+int sweepCommand(const std::vector<std::string>& args);
 
 }  // namespace mechsim::cli

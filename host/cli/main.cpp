@@ -21,6 +21,8 @@ const char* kUsage =
     "                       plugins found on the search path, their versions and component kinds\n"
     "  describe KIND|FILE.fmu [--plugin-path DIR]...\n"
     "                       the variables and ports of a component kind or an FMU\n"
+    "  sweep SWEEP [--jobs N] [--summary-csv FILE] [--slurm [--array-size K] [--wait]]\n"
+    "                       run a parameter study (many variants of a scenario), results as HDF5\n"
     "  plot RESULTS.csv [-o DIR]\n"
     "                       PNG figures of a results file (needs gnuplot)\n"
     "  conformance PLUGIN [--kind KIND] [--junit FILE]\n"
@@ -49,7 +51,7 @@ int main(int argc, char** argv) {
   }
   const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
       {"run", &runCommand}, {"list", &listCommand}, {"describe", &describeCommand},
-      {"plot", &plotCommand}, {"conformance", &conformanceCommand}, {"export-fmu", &exportFmuCommand}};
+      {"plot", &plotCommand}, {"sweep", &sweepCommand}, {"conformance", &conformanceCommand}, {"export-fmu", &exportFmuCommand}};
   const auto command = commands.find(all[0]);
   if (command == commands.end()) {
     std::cerr << "mechsim: unknown command '" << all[0] << "'\n\n" << kUsage;

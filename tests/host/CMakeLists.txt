@@ -8,14 +8,14 @@ add_subdirectory(fixtures)
 
 set(sources plugin_loader_test.cpp scenario_errors_test.cpp scenario_parameters_test.cpp master_test.cpp csv_writer_test.cpp
   islands_test.cpp island_partition_test.cpp thread_choice_test.cpp step_pool_test.cpp plot_test.cpp cli_test.cpp
-  sweep_file_test.cpp sweep_cases_test.cpp sweep_metrics_test.cpp)
+  sweep_file_test.cpp sweep_cases_test.cpp sweep_metrics_test.cpp sweep_cli_test.cpp)
 if(TARGET mechsim_plugin_blocks)
   list(APPEND sources blocks_scenario_test.cpp)
 endif()
 if(TARGET mechsim_plugin_blocks AND TARGET mechsim_plugin_rus6)
   list(APPEND sources rus6_loops_test.cpp)
 endif()
-mechsim_add_gtest(NAME host_tests SOURCES ${sources} LINK mechsim::host)
+mechsim_add_gtest(NAME host_tests SOURCES ${sources} LINK mechsim::host PkgConfig::HDF5)
 add_dependencies(host_tests mechsim_host_fixtures mechsim)
 if(TARGET mechsim_plugin_blocks)
   add_dependencies(host_tests mechsim_plugin_blocks)
@@ -32,3 +32,10 @@ target_compile_definitions(host_tests PRIVATE
   MECHSIM_BUILD_PLUGIN_DIR="${MECHSIM_PLUGIN_DIR}"
   MECHSIM_BINARY="$<TARGET_FILE:mechsim>"
   MECHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# `mechsim sweep --slurm` on a one-node Slurm cluster the script starts on localhost (skipped, exit 77,
+# only when slurm-wlm or munge is not installed).
+add_test(NAME SweepSlurm.ArrayOfThreeTasksMatchesTheLocalRun
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/sweep_slurm_test.sh $<TARGET_FILE:mechsim> ${MECHSIM_HOST_FIXTURE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+set_tests_properties(SweepSlurm.ArrayOfThreeTasksMatchesTheLocalRun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
