@@ -1,6 +1,8 @@
 #include "mechsim/host/sweep.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <random>
@@ -77,11 +79,16 @@ std::vector<std::vector<double>> linspace(double first, double last, std::size_t
   return rows;
 }
 
-// Geometric spacing from first to last (numpy's geomspace): first * (last / first)^(k / (n - 1)).
+// Geometric spacing from first to last (numpy's geomspace): first * (last / first)^(k / (n - 1)),
+// rounded to 15 significant digits so that pow's last-bit error does not show (100 * 8^(2/3) is
+// 400, not 399.99999999999994).
 std::vector<std::vector<double>> logspace(double first, double last, std::size_t n) {
   std::vector<std::vector<double>> rows;
-  for (std::size_t k = 0; k < n; ++k)
-    rows.push_back({k + 1 == n ? last : first * std::pow(last / first, static_cast<double>(k) / static_cast<double>(n - 1))});
+  for (std::size_t k = 0; k < n; ++k) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.15g", first * std::pow(last / first, static_cast<double>(k) / static_cast<double>(n - 1)));
+    rows.push_back({k + 1 == n ? last : std::strtod(text, nullptr)});
+  }
   return rows;
 }
 

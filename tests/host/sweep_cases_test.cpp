@@ -34,12 +34,14 @@ TEST(SweepCases, LinspaceEndsExactlyAndLogspaceIsGeometric) {
   ASSERT_EQ(lin.size(), 4u);
   EXPECT_EQ(lin[3].values[0], 0.3);
   EXPECT_DOUBLE_EQ(lin[1].values[0], 0.1);
-  // 100 * 8^(k/3): 100, 200, 400, 800 (pow rounds, hence 4 ulp).
+  // 100 * 8^(k/3) = 100, 200, 400, 800 exactly (rounded to 15 digits: pow alone gives 399.99999999999994),
+  // and 1, sqrt(10), 10 to 15 digits.
   const std::vector<SweepCase> log = expandCases(sweepOf("  - {set: a.x, logspace: [100, 800, 4]}\n"));
   ASSERT_EQ(log.size(), 4u);
-  for (std::size_t k = 0; k < 4; ++k) EXPECT_DOUBLE_EQ(log[k].values[0], 100.0 * std::pow(2.0, static_cast<double>(k)));
-  EXPECT_EQ(log[0].values[0], 100.0);
-  EXPECT_EQ(log[3].values[0], 800.0);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(log[k].values[0], 100.0 * std::pow(2.0, static_cast<double>(k)));
+  const std::vector<SweepCase> decade = expandCases(sweepOf("  - {set: a.x, logspace: [1, 10, 3]}\n"));
+  ASSERT_EQ(decade.size(), 3u);
+  EXPECT_NEAR(decade[1].values[0], std::sqrt(10.0), 1e-14);
 }
 
 TEST(SweepCases, CasesFileRowsAreOneAxis) {

@@ -151,5 +151,19 @@ TEST(SweepFile, LoadRefusesWhatIsNotAFile) {
   }
 }
 
+// The studies in scenarios/sweeps read, expand and find their base scenarios (running them is for
+// the user: a minute each).
+TEST(SweepFile, ShippedStudiesAreValid) {
+  const fs::path dir = fs::path(MECHSIM_SOURCE_DIR) / "scenarios" / "sweeps";
+  const std::vector<std::pair<std::string, std::size_t>> studies = {
+      {"rus6_kp_kd.yaml", 16}, {"rus6_workspace.yaml", 16}, {"humanoid_step.yaml", 9}};
+  for (const auto& [file, cases] : studies) {
+    const Sweep s = loadSweep(dir / file);
+    EXPECT_EQ(expandCases(s).size(), cases) << file;
+    EXPECT_TRUE(fs::is_regular_file(s.scenario)) << file << ": " << s.scenario;
+    EXPECT_FALSE(s.metrics.empty()) << file;
+  }
+}
+
 }  // namespace
 }  // namespace mechsim::host::test
