@@ -94,12 +94,8 @@ Experiment readExperiment(const YamlReader& r, const YAML::Node& n) {
 }
 
 ParameterSpec parameter(const std::string& key, std::string text, std::string where) {
-  ParameterSpec p{key, std::move(text), false, std::move(where)};
-  if (key.size() > kDegSuffix.size() && key.compare(key.size() - kDegSuffix.size(), kDegSuffix.size(), kDegSuffix) == 0) {
-    p.name = key.substr(0, key.size() - kDegSuffix.size());
-    p.fromDegrees = true;
-  }
-  return p;
+  const std::string name = parameterVariable(key);
+  return {name, std::move(text), name != key, std::move(where)};
 }
 
 ComponentSpec readComponent(const YamlReader& r, const YAML::Node& n, std::size_t index) {
@@ -250,6 +246,12 @@ void applyOverride(Scenario& scenario, const std::string& assignment) {
     return;
   }
   throw HostError(where + ": no component '" + component + "' in " + scenario.file.string());
+}
+
+std::string parameterVariable(const std::string& key) {
+  if (key.size() > kDegSuffix.size() && key.compare(key.size() - kDegSuffix.size(), kDegSuffix.size(), kDegSuffix) == 0)
+    return key.substr(0, key.size() - kDegSuffix.size());
+  return key;
 }
 
 std::filesystem::path fmuFile(const Scenario& scenario, const ComponentSpec& component) {

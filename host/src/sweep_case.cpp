@@ -104,8 +104,7 @@ void validateSweep(const Sweep& sweep, const SweepBase& base, const PluginRegist
     for (const auto& name : axis.parameters) {
       const auto dot = name.find('.');
       const std::string component = name.substr(0, dot);
-      std::string key = name.substr(dot + 1);
-      if (key.size() > 4 && key.compare(key.size() - 4, 4, "_deg") == 0) key.resize(key.size() - 4);
+      const std::string key = parameterVariable(name.substr(dot + 1));
       const Instance* instance = nullptr;
       for (const auto& in : diagram.instances())
         if (in.name == component) instance = &in;

@@ -28,7 +28,7 @@ TEST(Cli, HelpOnEveryCommand) {
   const CommandResult top = runMechsim("--help");
   EXPECT_EQ(top.exitCode, 0);
   EXPECT_THAT(top.output, HasSubstr("run SCENARIO"));
-  for (const char* command : {"run", "list", "describe", "plot", "conformance"}) {
+  for (const char* command : {"run", "list", "describe", "plot", "sweep", "conformance"}) {
     const CommandResult r = runMechsim(std::string(command) + " --help");
     EXPECT_EQ(r.exitCode, 0) << command << ": " << r.output;
     EXPECT_THAT(r.output, HasSubstr(std::string("mechsim ") + command)) << command;

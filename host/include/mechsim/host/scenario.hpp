@@ -72,6 +72,9 @@ Scenario parseScenario(const std::string& text, const std::string& fileName);
 // The FMU of a `kind: fmu` component: its `file`, relative to the scenario file's folder.
 std::filesystem::path fmuFile(const Scenario& scenario, const ComponentSpec& component);
 
+// The variable a parameter key sets: the key without its `_deg` suffix (a value in degrees).
+std::string parameterVariable(const std::string& key);
+
 // Applies `--set comp.param=value` (value as in the file: SI, degrees for a `_deg` key, an item name,
 // true/false). Throws HostError.
 void applyOverride(Scenario& scenario, const std::string& assignment);
