@@ -186,11 +186,13 @@ int sweepCommand(const std::vector<std::string>& argv) {
   const bool collectOnly = args.flag("--collect");
   const bool slurm = args.flag("--slurm");
   SlurmOptions slurmOptions;
-  slurmOptions.arraySize = 4;
-  if (const auto k = args.option("--array-size")) slurmOptions.arraySize = positiveInteger(args, "--array-size", *k);
+  const auto arraySize = args.option("--array-size");
+  if (arraySize) slurmOptions.arraySize = positiveInteger(args, "--array-size", *arraySize);
   slurmOptions.partition = args.option("--partition");
   slurmOptions.time = args.option("--time");
   slurmOptions.wait = args.flag("--wait");
+  if (!slurm && (arraySize || slurmOptions.partition || slurmOptions.time || slurmOptions.wait))
+    args.fail("--array-size, --partition, --time and --wait are options of --slurm");
   o.quiet = args.flag("--quiet");
   o.jobs = jobs ? positiveInteger(args, "--jobs", *jobs) : std::max(1u, std::thread::hardware_concurrency());
   o.pluginPath = searchPath(args);

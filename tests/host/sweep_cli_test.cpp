@@ -183,6 +183,9 @@ TEST(SweepCli, InvalidSweepStopsBeforeAnyCase) {
   const SweepRun usage = runSweep(kGridSweep, "--task 2 --of 2", dir);
   EXPECT_EQ(usage.result.exitCode, 2);
   EXPECT_THAT(usage.result.output, HasSubstr("--task needs a whole number from 0 to 1, got '2'"));
+  const SweepRun wait = runSweep(kGridSweep, "--wait", dir);
+  EXPECT_EQ(wait.result.exitCode, 2);
+  EXPECT_THAT(wait.result.output, HasSubstr("--array-size, --partition, --time and --wait are options of --slurm"));
 }
 
 }  // namespace
