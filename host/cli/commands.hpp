@@ -13,5 +13,6 @@ int plotCommand(const std::vector<std::string>& args);
 int animateCommand(const std::vector<std::string>& args);
 int conformanceCommand(const std::vector<std::string>& args);
 int exportFmuCommand(const std::vector<std::string>& args);
+int sweepCommand(const std::vector<std::string>& args);
 
 }  // namespace mechsim::cli
