@@ -129,7 +129,7 @@ CaseRecord runCase(const Sweep& sweep, const SweepBase& base, const SweepCase& c
     runDiagram(diagram, r.series, options);
     for (const auto& m : sweep.metrics) {
       std::vector<std::vector<double>> elements;
-      for (std::size_t k : targetColumns(diagram, m)) elements.push_back(r.series.columns()[k]);
+      for (std::size_t k : targetColumns(diagram, m)) elements.push_back(r.series.values()[k]);
       r.metrics.push_back(metricValue(m.kind, r.series.time(), elements));
     }
     r.status = CaseStatus::ok;

@@ -130,7 +130,7 @@ void writeCaseRecord(const std::filesystem::path& file, const CaseRecord& record
       for (std::size_t k = 0; k < record.series.labels().size(); ++k) {
         const auto [name, unit] = splitLabel(record.series.labels()[k]);
         if (written.insert(linkName(name)).second)
-          h5::writeDoubles(g.get(), linkName(name), record.series.columns()[k], unit, temporary);
+          h5::writeDoubles(g.get(), linkName(name), record.series.values()[k], unit, temporary);
       }
     }
   } catch (const HostError&) {

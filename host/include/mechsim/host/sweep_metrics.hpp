@@ -32,7 +32,7 @@ class SeriesSink final : public ResultSink {
   }
   const std::vector<std::string>& labels() const noexcept { return labels_; }
   const std::vector<double>& time() const noexcept { return time_; }
-  const std::vector<std::vector<double>>& columns() const noexcept { return columns_; }
+  const std::vector<std::vector<double>>& values() const noexcept { return columns_; }  // per label
 
  private:
   std::vector<std::string> labels_;
