@@ -12,9 +12,9 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <regex>
 
 #include "host_test_support.hpp"
 #include "mechsim/host/csv_writer.hpp"
@@ -204,11 +204,16 @@ std::string misbehaving(const std::string& how, const std::string& call = "doSte
          ", at_time: 0.5}}\n";
 }
 
-// The worker's pid, as the message names it.
+// The worker's pid, as the message names it ("worker process (pid N)"); 0 if it names none. Read
+// without std::regex, whose inlined code GCC 12 flags as maybe-uninitialized under the sanitizers.
 pid_t workerPid(const std::string& message) {
-  std::smatch m;
-  if (!std::regex_search(message, m, std::regex("worker process \\(pid ([0-9]+)\\)"))) return 0;
-  return static_cast<pid_t>(std::stol(m[1]));
+  const std::string before = "worker process (pid ";
+  const auto at = message.find(before);
+  if (at == std::string::npos) return 0;
+  const char* digits = message.c_str() + at + before.size();
+  char* end = nullptr;
+  const long pid = std::strtol(digits, &end, 10);
+  return end != digits && *end == ')' ? static_cast<pid_t>(pid) : 0;
 }
 
 bool processExists(pid_t pid) { return ::kill(pid, 0) == 0 || errno != ESRCH; }
