@@ -89,7 +89,12 @@ void scanDocuments(const std::string& text, const std::string& fileName) {
                     ": a second YAML document starts here; a scenario file holds one");
 }
 
-void check(const YAML::Node& n, const std::string& text, const std::string& fileName, long& visited) {
+// `depth` bounds the recursion again here: an alias inside its own anchor (`&a [*a]`) makes a cycle
+// that the event scan cannot see.
+void check(const YAML::Node& n, const std::string& text, const std::string& fileName, long& visited, int depth) {
+  if (depth > kMaxDepth)
+    throw HostError(line(fileName, n.Mark()) + ": values nested more than " + std::to_string(kMaxDepth) +
+                    " levels deep (an alias inside its own anchor?)");
   if (++visited > kMaxValues)
     throw HostError(fileName + ": more than " + std::to_string(kMaxValues) +
                     " values once aliases are expanded; a scenario needs far fewer");
@@ -99,12 +104,12 @@ void check(const YAML::Node& n, const std::string& text, const std::string& file
       throw HostError(line(fileName, n.Mark()) + ": quoted value without its closing " +
                       std::string(1, text[pos]) + " before the end of the file");
   } else if (n.IsSequence()) {
-    for (const YAML::Node& element : n) check(element, text, fileName, visited);
+    for (const YAML::Node& element : n) check(element, text, fileName, visited, depth + 1);
   } else if (n.IsMap()) {
     std::map<std::string, int> firstLine;  // key -> its line
     for (const auto& entry : n) {
-      check(entry.first, text, fileName, visited);
-      check(entry.second, text, fileName, visited);
+      check(entry.first, text, fileName, visited, depth + 1);
+      check(entry.second, text, fileName, visited, depth + 1);
       if (!entry.first.IsScalar()) continue;  // the scenario reader refuses such keys itself
       const std::string key = entry.first.Scalar();
       const auto [it, inserted] = firstLine.emplace(key, entry.first.Mark().line + 1);
@@ -126,7 +131,7 @@ YAML::Node loadStrictYaml(const std::string& text, const std::string& fileName) 
     throw HostError(fileName + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
   long visited = 0;
-  check(root, text, fileName, visited);
+  check(root, text, fileName, visited, 0);
   return root;
 }
 

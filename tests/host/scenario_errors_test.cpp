@@ -182,6 +182,8 @@ TEST(ScenarioErrors, StrictReader) {
       {"- a\n, b\n", ":2: YAML syntax error: no value can start with ','"},
       // Nesting that would overflow a recursive parser's stack.
       {"components: " + std::string(100000, '[') + "\n", ":1: values nested more than 64 levels deep"},
+      // An alias inside its own anchor: a cycle.
+      {"x: &a [v, *a]\n" + kExperiment + one, ":1: values nested more than 64 levels deep (an alias inside its own anchor?)"},
       // Aliases of aliases: 10^10 values once expanded, in a text of 300 bytes.
       {billionValues() + kExperiment + one, ": more than 1000000 values once aliases are expanded"},
       {kExperiment + one + "output: 'results.csv\n", ":4: quoted value without its closing ' before the end of the file"},
