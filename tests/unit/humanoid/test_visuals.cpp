@@ -8,6 +8,7 @@
 #include "mechsim/core/visual_shapes.hpp"
 #include "mechsim/humanoid/parameters.hpp"
 #include "mechsim/humanoid_plugin/humanoid_mechanism.hpp"
+#include "mechsim/test/poses_at_samples.hpp"
 
 namespace mechsim::humanoid_plugin {
 namespace {
@@ -33,17 +34,15 @@ TEST(HumanoidVisuals, PosesFollowTheKinematics) {
   ASSERT_EQ(v.bodies.size(), 23u);
   EXPECT_EQ(v.bodies[0].parent, "world");
   EXPECT_EQ(v.bodies[static_cast<std::size_t>(bodyIndex(v, "left.shank"))].parent, "left.thigh");
-  const auto samples = m.samples();
-  for (std::size_t s = 0; s + static_cast<std::size_t>(m.rejectedSamples()) < samples.size(); ++s) {
-    JointState j;
-    ASSERT_TRUE(m.inverseKinematics(samples[s], {}, j)) << s;
-    std::vector<BodyPose> poses;
-    ASSERT_TRUE(m.bodyPoses(j, poses)) << s;
-    ASSERT_EQ(poses.size(), v.bodies.size());
+  const auto posed = mechsim::test::posesAtSamples(m);
+  ASSERT_FALSE(posed.empty());
+  for (std::size_t s = 0; s < posed.size(); ++s) {
+    const JointState& j = posed[s].joints;
+    const std::vector<BodyPose>& poses = posed[s].poses;
     TaskState fk;
     const Outcome o = m.forwardKinematics(j, fk);
     ASSERT_TRUE(o || o.status == Status::warning) << o.message;
-    for (const Eigen::VectorXd& x : {samples[s].position, fk.position}) {
+    for (const Eigen::VectorXd& x : {posed[s].task.position, fk.position}) {
       EXPECT_LT((poses[0].position - x.head<3>()).norm(), kTolerance) << s;
       EXPECT_LT((rotationOf(poses[0]) - core::zyzToMatrix(x.segment<3>(3))).norm(), kTolerance) << s;
       int i = 1;

@@ -8,6 +8,7 @@
 
 #include "mechsim/core/rotations.hpp"
 #include "mechsim/core/visual_shapes.hpp"
+#include "mechsim/test/poses_at_samples.hpp"
 #include "mechsim/rrrur3/parameters.hpp"
 #include "mechsim/rrrur3_plugin/mechanism.hpp"
 
@@ -30,17 +31,15 @@ TEST(Rrrur3Visuals, PosesFollowTheKinematicsAndTheLoopsClose) {
   EXPECT_EQ(v.bodies[1].name, "chain1.link1");
   EXPECT_EQ(v.bodies[5].parent, "chain1.cross");
   EXPECT_EQ(v.bodies.back().name, "platform");
-  const auto samples = m->samples();
-  for (std::size_t s = 0; s + static_cast<std::size_t>(m->rejectedSamples()) < samples.size(); ++s) {
-    JointState j;
-    ASSERT_TRUE(m->inverseKinematics(samples[s], {}, j)) << s;
-    std::vector<BodyPose> poses;
-    ASSERT_TRUE(m->bodyPoses(j, poses)) << s;
-    ASSERT_EQ(poses.size(), v.bodies.size());
+  const auto posed = test::posesAtSamples(*m);
+  ASSERT_FALSE(posed.empty());
+  for (std::size_t s = 0; s < posed.size(); ++s) {
+    const JointState& j = posed[s].joints;
+    const std::vector<BodyPose>& poses = posed[s].poses;
     TaskState fk;
     ASSERT_TRUE(m->forwardKinematics(j, fk));
     const BodyPose& platform = poses.back();
-    for (const Eigen::VectorXd& x : {samples[s].position, fk.position}) {
+    for (const Eigen::VectorXd& x : {posed[s].task.position, fk.position}) {
       EXPECT_LT((platform.position - x.head<3>()).norm(), kTolerance) << s;
       EXPECT_LT((rotationOf(platform) - core::zyzToMatrix(x.tail<3>())).norm(), kTolerance) << s;
     }
