@@ -22,7 +22,7 @@ target_link_libraries(mechsim-worker PRIVATE mechsim_host_channel mechsim::host_
 # Scenarios, the diagram and its exchange plan, the master and its thread pool, result recording.
 add_library(mechsim_host STATIC
   src/scenario.cpp src/strict_yaml.cpp src/diagram.cpp src/exchange_plan.cpp src/islands.cpp src/island_partition.cpp src/thread_choice.cpp
-  src/master.cpp src/typed_numbers.cpp src/step_pool.cpp src/csv_writer.cpp src/output_guard.cpp src/plot.cpp src/solver_summary.cpp
+  src/master.cpp src/typed_numbers.cpp src/step_pool.cpp src/csv_writer.cpp src/output_guard.cpp src/plot.cpp src/plot_ports.cpp src/gnuplot_text.cpp src/sweep_plot.cpp src/solver_summary.cpp
   src/isolated_component.cpp src/csv_fields.cpp src/result_table.cpp src/replay_setup.cpp src/replay_page.cpp
   src/yaml_reader.cpp src/sweep.cpp src/sweep_metrics.cpp src/sweep_case.cpp src/sweep_results.cpp src/hdf5_file.cpp)
 add_library(mechsim::host ALIAS mechsim_host)

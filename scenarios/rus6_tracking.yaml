@@ -6,7 +6,8 @@
 # rus6.plant, the forward-dynamics DAE integrated by IDA. The plant's pose and rates are fed back.
 # tracking.pose_error compares the trajectory with the plant's pose (position error, rotation vector
 # of R_d R_m^T); tests/validation/rus6 runs it and checks its outputs (< 1e-4 m, < 1e-3 rad).
-# `mechsim plot rus6_tracking.csv` draws the torques (id_N.m) and the errors (error_m, error_rad).
+# `mechsim plot rus6_tracking.csv --scenario scenarios/rus6_tracking.yaml` draws a figure per port:
+# the torques (id.tau), the poses (traj.position, plant.pose) and the errors (error.position_error, ...).
 experiment:
   start: 0
   stop: 10

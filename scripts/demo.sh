@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs missing Debian packages, builds mechsim and runs the main demo scenario, then plots it and
-# writes its 3D replay (one HTML page, open it in a browser) next to the figures.
+# Installs missing Debian packages, builds mechsim and runs the main demo scenario, then plots it (a PNG
+# per port and one page of them all) and writes its 3D replay (one HTML page, open it in a browser).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 jobs=${MECHSIM_JOBS:-2}
@@ -15,5 +15,6 @@ mkdir -p "$root/out"
 results="$root/out/$(basename "${scenario%.yaml}").csv"
 replay="${results%.csv}.html"
 "$root/build/bin/mechsim" run "$scenario" -o "$results" --animate "$replay"
-"$root/build/bin/mechsim" plot "$results" -o "$root/out"
-echo "demo: results in $results, figures in $root/out, replay in $replay" >&2
+plots="${results%.csv}_plots.html"
+"$root/build/bin/mechsim" plot "$results" --scenario "$scenario" -o "$root/out" --html "$plots"
+echo "demo: results in $results, figures in $root/out (all on one page: $plots), replay in $replay" >&2

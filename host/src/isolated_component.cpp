@@ -11,6 +11,7 @@
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace mechsim::host {
 
@@ -23,6 +24,8 @@ namespace {
 
 // How often a waiting host looks whether the worker is still alive (and the time-out is up).
 constexpr std::chrono::milliseconds kLivenessSlice{10};
+// A request starts with the count of the set calls deferred to it.
+constexpr std::size_t kDeferredCountBytes = sizeof(std::uint64_t);
 
 // Next to the running program (an installed mechsim), else the one this build made.
 fs::path workerProgram() {
@@ -77,6 +80,14 @@ std::shared_ptr<Component> IsolatedComponent::start(const WorkerTarget& target, 
   std::shared_ptr<IsolatedComponent> c(new IsolatedComponent(std::move(channel), pid, callTimeout, log, target.name));
   const Status s = c->call(Call::describe, [](MessageWriter&) {}, [&](MessageReader& r) { c->info_ = worker::getInfo(r); });
   if (!succeeded(s)) throw std::runtime_error(c->message_);
+  const worker::PrefetchedVariables prefetched = worker::prefetchedVariables(c->info_);
+  auto indexOf = [](const std::vector<ValueRef>& refs, auto& group) {
+    for (std::size_t k = 0; k < refs.size(); ++k) group.index.emplace(refs[k], k);
+    group.values.resize(refs.size());
+  };
+  indexOf(prefetched.reals, c->reals_);
+  indexOf(prefetched.integers, c->integers_);
+  indexOf(prefetched.booleans, c->booleans_);
   return c;
 }
 
@@ -132,14 +143,43 @@ bool IsolatedComponent::awaitAnswer(Call c) {
   });
 }
 
+template <class T>
+bool IsolatedComponent::Prefetched<T>::read(const ValueRef* refs, std::size_t count, T* out) const {
+  if (!valid) return false;
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto at = index.find(refs[k]);
+    if (at == index.end()) return false;
+    out[k] = values[at->second];
+  }
+  return true;
+}
+
+void IsolatedComponent::invalidatePrefetched() noexcept { reals_.valid = integers_.valid = booleans_.valid = false; }
+
+void IsolatedComponent::readPrefetched(MessageReader& r) {
+  auto group = [&](auto& g) {
+    using T = typename std::decay_t<decltype(g.values)>::value_type;
+    g.valid = r.get<std::uint8_t>() == 1;
+    if (g.valid)
+      for (std::size_t k = 0; k < g.values.size(); ++k) g.values[k] = static_cast<T>(r.get<worker::Wire<T>>());  // vector<bool>: no T&
+  };
+  group(reals_);
+  group(integers_);
+  group(booleans_);
+}
+
 template <class Args, class Results>
 Status IsolatedComponent::call(Call c, Args args, Results results) noexcept {
+  const bool get = c == Call::getReal || c == Call::getInt64 || c == Call::getBoolean || c == Call::getString;
+  if (!get) invalidatePrefetched();
   try {
     if (!gone_) {
-      MessageWriter w(channel_);
+      MessageWriter w(channel_, deferredSets_ > 0 ? deferredBytes_ : kDeferredCountBytes);
       w.put(c);
       args(w);
       w.finish();
+      std::memcpy(channel_.reserve(kDeferredCountBytes), &deferredSets_, kDeferredCountBytes);
+      deferredSets_ = 0;
       channel_.post(SharedChannel::Side::host);
       if (awaitAnswer(c)) {
         MessageReader r(channel_);
@@ -168,9 +208,28 @@ Status IsolatedComponent::call(Call c, Args args) noexcept {
   return call(c, args, [](MessageReader&) {});
 }
 
+template <class Args>
+Status IsolatedComponent::set(Call c, Args args) noexcept {
+  if (!stepping_ || gone_) return call(c, args);
+  invalidatePrefetched();
+  try {
+    MessageWriter w(channel_, deferredSets_ > 0 ? deferredBytes_ : kDeferredCountBytes);
+    w.put(c);
+    args(w);
+    deferredBytes_ = w.size();
+    ++deferredSets_;
+    return Status::ok;
+  } catch (const std::exception& e) {  // no memory for the values
+    kill();
+    lost(c, std::string("could not be reached (") + e.what() + ") and was killed");
+    message_ = *gone_;
+    return Status::fatal;
+  }
+}
+
 template <class T>
 Status IsolatedComponent::setNumbers(Call c, const ValueRef* refs, std::size_t count, const T* values) noexcept {
-  return call(c, [&](MessageWriter& w) {
+  return set(c, [&](MessageWriter& w) {
     w.put<std::uint64_t>(count);
     w.bytes(refs, count * sizeof(ValueRef));
     if constexpr (std::is_same_v<T, worker::Wire<T>>) {
@@ -183,6 +242,12 @@ Status IsolatedComponent::setNumbers(Call c, const ValueRef* refs, std::size_t c
 
 template <class T>
 Status IsolatedComponent::getNumbers(Call c, const ValueRef* refs, std::size_t count, T* values) noexcept {
+  const Prefetched<T>& prefetched = [&]() -> const Prefetched<T>& {
+    if constexpr (std::is_same_v<T, double>) return reals_;
+    else if constexpr (std::is_same_v<T, bool>) return booleans_;
+    else return integers_;
+  }();
+  if (prefetched.read(refs, count, values)) return Status::ok;
   return call(
       c,
       [&](MessageWriter& w) {
@@ -218,7 +283,7 @@ Status IsolatedComponent::getBoolean(const ValueRef* refs, std::size_t count, bo
 }
 
 Status IsolatedComponent::setString(const ValueRef* refs, std::size_t count, const char* const* values) noexcept {
-  return call(Call::setString, [&](MessageWriter& w) {
+  return set(Call::setString, [&](MessageWriter& w) {
     w.put<std::uint64_t>(count);
     w.bytes(refs, count * sizeof(ValueRef));
     for (std::size_t k = 0; k < count; ++k) w.text(values[k]);
@@ -250,18 +315,24 @@ Status IsolatedComponent::enterInitialization(double tolerance, double startTime
 }
 
 Status IsolatedComponent::exitInitialization() noexcept {
-  return call(Call::exitInitialization, [](MessageWriter&) {});
+  const Status s = call(Call::exitInitialization, [](MessageWriter&) {});
+  stepping_ = succeeded(s);
+  return s;
 }
 
 Status IsolatedComponent::doStep(double currentTime, double stepSize) noexcept {
   lastStep_.emplace(currentTime, stepSize);
-  return call(Call::doStep, [&](MessageWriter& w) {
-    w.put(currentTime);
-    w.put(stepSize);
-  });
+  return call(
+      Call::doStep,
+      [&](MessageWriter& w) {
+        w.put(currentTime);
+        w.put(stepSize);
+      },
+      [&](MessageReader& r) { readPrefetched(r); });
 }
 
 Status IsolatedComponent::terminate() noexcept {
+  stepping_ = false;
   return call(Call::terminate, [](MessageWriter&) {});
 }
 

@@ -5,6 +5,12 @@
 // (a signal, an exit) or does not answer within the call time-out fails that call and every later
 // one with Status::fatal, naming the call, the signal or the time-out, and the last doStep's t and h;
 // the worker is then killed and reaped, so none is left behind.
+//
+// While stepping (after exitInitialization, before terminate) a set call is not sent on its own:
+// it travels with the next call, and doStep's answer brings the outputs along, so that a step's
+// exchange (gets, sets, doStep) is one round trip. A deferred set that fails fails the call it
+// travelled with, its message saying so; before stepping, sets go at once (a parameter the
+// component refuses is named where the scenario sets it).
 #include <sys/types.h>
 
 #include <chrono>
@@ -12,6 +18,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -68,10 +75,26 @@ class IsolatedComponent final : public Component {
   // The worker is gone: `why` names it, with the call and the last step.
   void lost(worker::Call c, const std::string& why);
 
+  // Appends a set call to the next request (while stepping), else makes it at once.
+  template <class Args>
+  Status set(worker::Call c, Args args) noexcept;
   template <class T>
   Status setNumbers(worker::Call c, const ValueRef* refs, std::size_t count, const T* values) noexcept;
   template <class T>
   Status getNumbers(worker::Call c, const ValueRef* refs, std::size_t count, T* values) noexcept;
+
+  // The values of one group of worker::PrefetchedVariables, as doStep's answer brought them.
+  template <class T>
+  struct Prefetched {
+    std::unordered_map<ValueRef, std::size_t> index;  // reference -> position in values
+    std::vector<T> values;
+    bool valid = false;  // since the last doStep, no call but gets
+    // Copies the values of `refs` if every one was prefetched.
+    bool read(const ValueRef* refs, std::size_t count, T* out) const;
+  };
+  void invalidatePrefetched() noexcept;
+  // Reads doStep's results.
+  void readPrefetched(worker::MessageReader& r);
 
   SharedChannel channel_;
   pid_t pid_;
@@ -84,6 +107,12 @@ class IsolatedComponent final : public Component {
   std::string message_;
   std::vector<std::string> texts_;  // getString's answer, until the next call
   std::optional<std::pair<double, double>> lastStep_;  // t, h of the last doStep
+  bool stepping_ = false;             // sets are deferred
+  std::uint64_t deferredSets_ = 0;    // set calls written at the head of the next request
+  std::size_t deferredBytes_ = 0;     // where the next request's own call starts (0: none deferred)
+  Prefetched<double> reals_;
+  Prefetched<std::int64_t> integers_;
+  Prefetched<bool> booleans_;
 };
 
 }  // namespace mechsim::host

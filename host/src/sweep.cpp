@@ -19,7 +19,8 @@ namespace {
 
 const std::map<std::string, AxisKind> kAxisKinds = {
     {"values", AxisKind::values},   {"linspace", AxisKind::linspace}, {"logspace", AxisKind::logspace},
-    {"uniform", AxisKind::uniform}, {"normal", AxisKind::normal},     {"cases", AxisKind::cases}};
+    {"uniform", AxisKind::uniform}, {"normal", AxisKind::normal},     {"cases", AxisKind::cases},
+    {"disc", AxisKind::disc}};
 
 const std::map<std::string, MetricKind> kMetricKinds = {
     {"max", MetricKind::max},   {"min", MetricKind::min},   {"max_abs", MetricKind::max_abs},
@@ -133,7 +134,7 @@ void readCasesFile(const YamlReader& r, const YAML::Node& n, const std::filesyst
 SweepAxis readAxis(const YamlReader& r, const YAML::Node& n, std::size_t index, const std::filesystem::path& sweepFile) {
   const std::string what = "vary[" + std::to_string(index) + "]";
   r.expectMap(n, what);
-  r.onlyKeys(n, what, {"set", "values", "linspace", "logspace", "uniform", "normal", "cases"});
+  r.onlyKeys(n, what, {"set", "values", "linspace", "logspace", "uniform", "normal", "cases", "disc"});
   SweepAxis a;
   a.where = r.at(n);
   std::string kindKey;
@@ -152,9 +153,17 @@ SweepAxis readAxis(const YamlReader& r, const YAML::Node& n, std::size_t index, 
     readCasesFile(r, v, sweepFile, a);
     return a;
   }
-  const std::string set = r.text(r.required(n, "set", what), what + ".set");
-  if (!parameterName(set)) r.fail(n["set"], what + ".set: '" + set + "' is not of the form component.parameter");
-  a.parameters = {set};
+  const YAML::Node set = r.required(n, "set", what);
+  if (a.kind == AxisKind::disc) {
+    if (!set.IsSequence() || set.size() != 2)
+      r.fail(set, what + ".set: a disc sets two parameters, e.g. [traj.end.x, traj.end.y]");
+    for (std::size_t k = 0; k < 2; ++k) a.parameters.push_back(r.text(set[k], what + ".set[" + std::to_string(k) + "]"));
+    if (a.parameters[0] == a.parameters[1]) r.fail(set, what + ".set: the disc's two parameters are both '" + a.parameters[0] + "'");
+  } else {
+    a.parameters = {r.text(set, what + ".set")};
+  }
+  for (const auto& p : a.parameters)
+    if (!parameterName(p)) r.fail(set, what + ".set: '" + p + "' is not of the form component.parameter");
   switch (a.kind) {
     case AxisKind::values:
       r.expectSequence(v, self);
@@ -179,6 +188,14 @@ SweepAxis readAxis(const YamlReader& r, const YAML::Node& n, std::size_t index, 
       if (uniform && !(p1 > p0)) r.fail(v, self + ": high must be greater than low");
       if (!uniform && !(p1 > 0)) r.fail(v[1], self + ": sd must be > 0");
       a.rows = {{p0, p1}};
+      break;
+    }
+    case AxisKind::disc: {
+      if (!v.IsSequence() || v.size() != 3) r.fail(v, self + " must be [centre 1, centre 2, radius]");
+      const double c1 = r.number(v[0], self + " centre 1"), c2 = r.number(v[1], self + " centre 2");
+      const double radius = r.number(v[2], self + " radius");
+      if (!(radius > 0)) r.fail(v[2], self + ": radius must be > 0");
+      a.rows = {{c1, c2, radius}};
       break;
     }
     case AxisKind::cases:
@@ -248,15 +265,15 @@ Sweep readSweep(const YamlReader& r, const YAML::Node& root, const std::filesyst
   if (const YAML::Node samples = root["samples"]) {
     const double n = r.number(samples, "samples");
     if (n < 1 || n > 1e7 || n != std::floor(n)) r.fail(samples, "samples must be a whole number from 1 to 10000000");
-    if (!random) r.fail(samples, "samples: no axis is random (uniform or normal), so there is nothing to sample");
+    if (!random) r.fail(samples, "samples: no axis is random (uniform, normal or disc), so there is nothing to sample");
     s.samples = static_cast<std::size_t>(n);
   } else if (random) {
-    r.fail(vary, "vary: a random axis (uniform or normal) needs 'samples', the number of random draws");
+    r.fail(vary, "vary: a random axis (uniform, normal or disc) needs 'samples', the number of random draws");
   }
   if (const YAML::Node seed = root["seed"]) {
     const double v = r.number(seed, "seed");
     if (v < 0 || v > 9007199254740992.0 || v != std::floor(v)) r.fail(seed, "seed must be a whole number from 0 to 2^53");
-    if (!random) r.fail(seed, "seed: no axis is random (uniform or normal), so nothing is drawn");
+    if (!random) r.fail(seed, "seed: no axis is random (uniform, normal or disc), so nothing is drawn");
     s.seed = static_cast<std::uint64_t>(v);
   }
   if (const YAML::Node metrics = root["metrics"]) {
@@ -309,6 +326,12 @@ Sweep parseSweep(const std::string& text, const std::filesystem::path& fileName)
 
 Sweep loadSweep(const std::filesystem::path& file) { return parseSweep(readYamlFile(file, "sweep file"), file); }
 
+const char* toString(MetricKind kind) noexcept {
+  for (const auto& [name, k] : kMetricKinds)
+    if (k == kind) return name.c_str();
+  return "?";
+}
+
 std::vector<std::string> sweepParameters(const Sweep& sweep) {
   std::vector<std::string> names;
   for (const auto& a : sweep.axes) names.insert(names.end(), a.parameters.begin(), a.parameters.end());
@@ -331,6 +354,11 @@ std::vector<SweepCase> expandCases(const Sweep& sweep) {
       for (const auto& a : sweep.axes) {
         if (a.kind == AxisKind::uniform) d.push_back(a.rows[0][0] + (a.rows[0][1] - a.rows[0][0]) * unit(engine));
         if (a.kind == AxisKind::normal) d.push_back(a.rows[0][0] + a.rows[0][1] * standardNormal(engine));
+        if (a.kind == AxisKind::disc) {  // uniform in area: radius R sqrt(u), angle 2 pi u'
+          const double radius = a.rows[0][2] * std::sqrt(unit(engine)), angle = 2.0 * M_PI * unit(engine);
+          d.push_back(a.rows[0][0] + radius * std::cos(angle));
+          d.push_back(a.rows[0][1] + radius * std::sin(angle));
+        }
       }
   std::vector<SweepCase> cases;
   cases.reserve(points * samples);
@@ -349,7 +377,8 @@ std::vector<SweepCase> expandCases(const Sweep& sweep) {
       std::size_t r = 0;
       for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
         const SweepAxis& a = sweep.axes[k];
-        if (a.random()) c.values.push_back(draws[s][r++]);
+        if (a.random())
+          for (std::size_t n = 0; n < a.parameters.size(); ++n) c.values.push_back(draws[s][r++]);
         else c.values.insert(c.values.end(), a.rows[index[k]].begin(), a.rows[index[k]].end());
       }
       cases.push_back(std::move(c));

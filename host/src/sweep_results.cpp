@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -99,7 +100,7 @@ void writeCasesTable(hid_t file, const Sweep& sweep, const std::vector<CaseRecor
                      &H5Dclose);
   if (n > 0) h5::check(H5Dwrite(d.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), path, "writing 'cases'");
   for (const auto& m : sweep.metrics)
-    h5::writeStringAttribute(d.get(), "metric " + m.name, std::string(m.target) + " (" + m.where + ")", path);
+    h5::writeStringAttribute(d.get(), "metric " + m.name, std::string(toString(m.kind)) + " " + m.target + " (" + m.where + ")", path);
 }
 
 }  // namespace
@@ -232,6 +233,67 @@ void writeSummaryCsv(const std::filesystem::path& file, const Sweep& sweep, cons
     out << "\n";
   }
   if (!out.flush()) throw HostError("summary file '" + file.string() + "': write failed");
+}
+
+
+namespace {
+
+// One column of the compound dataset `cases`, read through a memory type holding only that member.
+template <class T>
+std::vector<T> readColumn(hid_t cases, const std::string& name, hid_t memberType, std::size_t rows,
+                          const std::filesystem::path& file) {
+  std::vector<T> values(rows);
+  const h5::Handle type(h5::check(H5Tcreate(H5T_COMPOUND, sizeof(T)), file, "a column type"), &H5Tclose);
+  h5::check(H5Tinsert(type.get(), name.c_str(), 0, memberType), file, "column '" + name + "'");
+  if (rows > 0) h5::check(H5Dread(cases, type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), file, "reading column '" + name + "' of 'cases'");
+  return values;
+}
+
+}  // namespace
+
+bool isHdf5File(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  char signature[8] = {};
+  return in.read(signature, sizeof signature) && std::memcmp(signature, "\x89HDF\r\n\x1a\n", sizeof signature) == 0;
+}
+
+SweepTable readSweepTable(const std::filesystem::path& results) {
+  const h5::Handle f = h5::openFile(results);
+  if (H5Aexists(f.get(), "format") <= 0 || h5::readStringAttribute(f.get(), "format", results) != kResultsFormat)
+    throw HostError(results.string() + ": not a mechsim sweep results file (no attribute format = '" +
+                    kResultsFormat + "' at /)");
+  const h5::Handle cases(h5::check(H5Dopen2(f.get(), "cases", H5P_DEFAULT), results, "opening dataset 'cases'"), &H5Dclose);
+  const h5::Handle type(h5::check(H5Dget_type(cases.get()), results, "the type of 'cases'"), &H5Tclose);
+  const h5::Handle space(h5::check(H5Dget_space(cases.get()), results, "the dataspace of 'cases'"), &H5Sclose);
+  const auto rows = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.get()));
+  std::vector<std::string> members;
+  for (int k = 0, n = H5Tget_nmembers(type.get()); k < n; ++k) {
+    char* name = H5Tget_member_name(type.get(), static_cast<unsigned>(k));
+    members.emplace_back(name ? name : "");
+    H5free_memory(name);
+  }
+  // The layout writeCasesTable writes: case, the parameters, status, message, wall_time, the metrics.
+  const auto status = std::find(members.begin(), members.end(), "status");
+  const auto wallTime = std::find(members.begin(), members.end(), "wall_time");
+  if (members.empty() || members.front() != "case" || status == members.end() || wallTime == members.end() || wallTime < status)
+    throw HostError(results.string() + ": dataset 'cases' does not have the columns case, ..., status, message, wall_time, ...");
+  SweepTable t;
+  t.parameters.assign(members.begin() + 1, status);
+  t.metrics.assign(wallTime + 1, members.end());
+  for (const auto& p : t.parameters) t.parameterValues.push_back(readColumn<double>(cases.get(), p, H5T_NATIVE_DOUBLE, rows, results));
+  for (const auto& m : t.metrics) {
+    t.metricValues.push_back(readColumn<double>(cases.get(), m, H5T_NATIVE_DOUBLE, rows, results));
+    const std::string attribute = "metric " + m;
+    t.metricDefinitions.push_back(H5Aexists(cases.get(), attribute.c_str()) > 0
+                                      ? h5::readStringAttribute(cases.get(), attribute, results) : "");
+  }
+  const h5::Handle text = h5::stringType();
+  std::vector<char*> statuses = readColumn<char*>(cases.get(), "status", text.get(), rows, results);
+  for (char*& s : statuses) {
+    t.status.emplace_back(s ? s : "");
+    H5free_memory(s);
+  }
+  return t;
 }
 
 }  // namespace mechsim::host

@@ -56,6 +56,21 @@ void putEnum(MessageWriter& w, E e) {
 
 }  // namespace
 
+PrefetchedVariables prefetchedVariables(const ComponentInfo& info) {
+  PrefetchedVariables p;
+  for (const auto& v : info.variables) {
+    if (v.causality != Causality::output) continue;
+    switch (v.type) {
+      case VariableType::float64: p.reals.push_back(v.valueRef); break;
+      case VariableType::int64:
+      case VariableType::enumeration: p.integers.push_back(v.valueRef); break;
+      case VariableType::boolean: p.booleans.push_back(v.valueRef); break;
+      case VariableType::string: break;
+    }
+  }
+  return p;
+}
+
 const char* callName(Call c) noexcept {
   switch (c) {
     case Call::describe: return "its start (loading and making the component)";

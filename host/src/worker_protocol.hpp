@@ -1,11 +1,16 @@
 #pragma once
 // The messages between an IsolatedComponent (host) and mechsim-worker, over a SharedChannel.
 //
-// Request: Call, then its arguments: numbers as count, value references, values (Boolean as one byte
-// each); texts as length and bytes; a state as its values and texts.
+// Request: the count of deferred set calls and each of them (Call and arguments), then the Call and
+// its arguments: numbers as count, value references, values (Boolean as one byte each); texts as
+// length and bytes; a state as its values and texts. The host sends a set call with the next call
+// instead of on its own (a step's inputs travel with its doStep: one round trip per step). The
+// worker makes the deferred calls in order; the first that fails is the answer, its message saying
+// it was deferred, and the call is not made; a warning's message is kept for the answer.
 // Answer: Status, the component's lastMessage(), the call's results if the status succeeded
-// (getters: the values; describe: the ComponentInfo; saveState: the state), then the FMU logger
-// messages of the call (count; status, category, text each).
+// (getters: the values; describe: the ComponentInfo; saveState: the state; doStep: the values of
+// prefetchedVariables, so that the gets that follow a step need no round trip), then the FMU
+// logger messages of the call (count; status, category, text each).
 #include <chrono>
 #include <cstdint>
 #include <cstring>
@@ -38,7 +43,9 @@ using Wire = std::conditional_t<std::is_same_v<T, bool>, std::uint8_t, T>;
 // Appends to the channel's message.
 class MessageWriter {
  public:
-  explicit MessageWriter(SharedChannel& channel) : channel_(channel) {}
+  // Writes from byte `at` of the message on (after what was written before it).
+  explicit MessageWriter(SharedChannel& channel, std::size_t at = 0) : channel_(channel), size_(at) {}
+  std::size_t size() const noexcept { return size_; }
   template <class T>
   void put(const T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -63,7 +70,7 @@ class MessageWriter {
 
  private:
   SharedChannel& channel_;
-  std::size_t size_ = 0;
+  std::size_t size_;
 };
 
 // Reads the message the other side posted; a message shorter than its contents say is refused.
@@ -105,6 +112,15 @@ class MessageReader {
   std::size_t size_;
   std::size_t at_ = 0;
 };
+
+// What doStep's answer carries: the outputs of each numeric type, in info order (getters have no side
+// effects, so reading them all after the step changes nothing; locals are left out, as an FMU may
+// refuse them). Each group comes as
+// one byte (1: the getter succeeded, 0: it did not and no values follow) and its values.
+struct PrefetchedVariables {
+  std::vector<ValueRef> reals, integers, booleans;  // Float64; Int64 and Enumeration; Boolean
+};
+PrefetchedVariables prefetchedVariables(const ComponentInfo& info);
 
 // ComponentInfo, ComponentState and Value on the wire.
 void put(MessageWriter& w, const ComponentInfo& info);

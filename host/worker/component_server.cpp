@@ -45,28 +45,39 @@ class Values {
 
 class Server {
  public:
-  Server(SharedChannel& channel, Component& component, CallLog& log) : channel_(channel), c_(component), log_(log) {}
+  Server(SharedChannel& channel, Component& component, CallLog& log)
+      : channel_(channel), c_(component), log_(log), prefetched_(prefetchedVariables(component.info())) {}
+
+  // Makes the deferred set calls at the head of a request. Returns false if one failed: its answer
+  // is then written and the request's call is not to be made.
+  bool applyDeferred(MessageReader& r) {
+    for (auto n = r.get<std::uint64_t>(); n > 0; --n) {
+      const auto call = r.get<Call>();
+      const Status s = set(call, r);
+      if (s == Status::ok) continue;
+      const std::string message = std::string(callName(call)) + ", made before this call: " + c_.lastMessage();
+      if (succeeded(s)) {
+        if (deferredWarning_.empty()) deferredWarning_ = message;
+        continue;
+      }
+      deferredWarning_.clear();
+      answerWith(s, message, [](MessageWriter&) {});
+      return false;
+    }
+    return true;
+  }
 
   // Serves `call`: reads all of its arguments from the request, then writes the answer over it.
   void serve(Call call, MessageReader& r) {
     switch (call) {
       case Call::describe: return answer(Status::ok, [&](MessageWriter& w) { put(w, c_.info()); });
-      case Call::setReal: return set(r, reals_, [&](auto... a) { return c_.setReal(a...); });
+      case Call::setReal:
+      case Call::setInt64:
+      case Call::setBoolean:
+      case Call::setString: return answer(set(call, r));
       case Call::getReal: return get(r, reals_, [&](auto... a) { return c_.getReal(a...); });
-      case Call::setInt64: return set(r, integers_, [&](auto... a) { return c_.setInt64(a...); });
       case Call::getInt64: return get(r, integers_, [&](auto... a) { return c_.getInt64(a...); });
-      case Call::setBoolean: return set(r, booleans_, [&](auto... a) { return c_.setBoolean(a...); });
       case Call::getBoolean: return get(r, booleans_, [&](auto... a) { return c_.getBoolean(a...); });
-      case Call::setString: {
-        readRefs(r);
-        texts_.resize(refs_.size());
-        pointers_.resize(refs_.size());
-        for (std::size_t k = 0; k < refs_.size(); ++k) {
-          r.text(texts_[k]);
-          pointers_[k] = texts_[k].c_str();
-        }
-        return answer(c_.setString(refs_.data(), refs_.size(), pointers_.data()));
-      }
       case Call::getString: {
         readRefs(r);
         pointers_.assign(refs_.size(), nullptr);
@@ -85,7 +96,11 @@ class Server {
       case Call::doStep: {
         const auto t = r.get<double>();
         const auto h = r.get<double>();
-        return answer(c_.doStep(t, h));
+        return answer(c_.doStep(t, h), [&](MessageWriter& w) {
+          prefetch(w, prefetched_.reals, reals_, [&](auto... a) { return c_.getReal(a...); });
+          prefetch(w, prefetched_.integers, integers_, [&](auto... a) { return c_.getInt64(a...); });
+          prefetch(w, prefetched_.booleans, booleans_, [&](auto... a) { return c_.getBoolean(a...); });
+        });
       }
       case Call::terminate: return answer(c_.terminate());
       case Call::saveState: {
@@ -104,12 +119,19 @@ class Server {
   }
 
  private:
-  // Status, message, the results if the call succeeded, and the call's log.
+  // Status, message, the results if the call succeeded, and the call's log. A call that succeeded
+  // after a deferred set warned answers with that warning.
   template <class Results = void (*)(MessageWriter&)>
   void answer(Status s, Results results = [](MessageWriter&) {}) {
+    if (s == Status::ok && !deferredWarning_.empty()) answerWith(Status::warning, deferredWarning_, results);
+    else answerWith(s, s == Status::ok ? std::string() : c_.lastMessage(), results);
+    deferredWarning_.clear();
+  }
+  template <class Results>
+  void answerWith(Status s, const std::string& message, Results results) {
     MessageWriter w(channel_);
     w.put(static_cast<std::uint32_t>(s));
-    w.text(s == Status::ok ? std::string() : c_.lastMessage());
+    w.text(message);
     if (succeeded(s)) results(w);
     writeLog(w, log_);
     w.finish();
@@ -120,12 +142,42 @@ class Server {
     r.bytes(refs_.data(), refs_.size() * sizeof(ValueRef));
   }
 
+  // A set call, made without answering it.
+  Status set(Call call, MessageReader& r) {
+    switch (call) {
+      case Call::setReal: return setNumbers(r, reals_, [&](auto... a) { return c_.setReal(a...); });
+      case Call::setInt64: return setNumbers(r, integers_, [&](auto... a) { return c_.setInt64(a...); });
+      case Call::setBoolean: return setNumbers(r, booleans_, [&](auto... a) { return c_.setBoolean(a...); });
+      case Call::setString: {
+        readRefs(r);
+        texts_.resize(refs_.size());
+        pointers_.resize(refs_.size());
+        for (std::size_t k = 0; k < refs_.size(); ++k) {
+          r.text(texts_[k]);
+          pointers_[k] = texts_[k].c_str();
+        }
+        return c_.setString(refs_.data(), refs_.size(), pointers_.data());
+      }
+      default: throw std::runtime_error(std::string("a deferred call must be a set call, not ") + callName(call));
+    }
+  }
+
   template <class T, class Setter>
-  void set(MessageReader& r, Values<T>& values, Setter call) {
+  Status setNumbers(MessageReader& r, Values<T>& values, Setter call) {
     readRefs(r);
     T* v = values.resize(refs_.size());
     for (std::size_t k = 0; k < refs_.size(); ++k) v[k] = static_cast<T>(r.get<Wire<T>>());
-    answer(call(refs_.data(), refs_.size(), static_cast<const T*>(v)));
+    return call(refs_.data(), refs_.size(), static_cast<const T*>(v));
+  }
+
+  // One group of PrefetchedVariables: 1 and the values, or 0 if the getter did not return ok.
+  template <class T, class Getter>
+  void prefetch(MessageWriter& w, const std::vector<ValueRef>& refs, Values<T>& values, Getter call) {
+    T* v = values.resize(refs.size());
+    const bool ok = refs.empty() || call(refs.data(), refs.size(), v) == Status::ok;
+    w.put<std::uint8_t>(ok ? 1 : 0);
+    if (ok)
+      for (const T& x : values) w.put(static_cast<Wire<T>>(x));
   }
 
   template <class T, class Getter>
@@ -142,6 +194,8 @@ class Server {
   SharedChannel& channel_;
   Component& c_;
   CallLog& log_;
+  const PrefetchedVariables prefetched_;
+  std::string deferredWarning_;  // of a deferred set call, for the answer
   std::vector<ValueRef> refs_;
   Values<double> reals_;
   Values<std::int64_t> integers_;
@@ -188,6 +242,10 @@ int serveComponent(SharedChannel& channel, std::shared_ptr<Component> component,
     Call call = Call::quit;
     try {
       MessageReader r(channel);
+      if (!server.applyDeferred(r)) {
+        channel.post(SharedChannel::Side::worker);
+        continue;
+      }
       call = r.get<Call>();
       if (call == Call::quit) {
         component.reset();  // its destructor runs here (an imported FMU removes its folder)

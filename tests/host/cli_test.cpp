@@ -306,6 +306,34 @@ TEST(Cli, PlotWritesPngFigures) {
   }
 }
 
+TEST(Cli, PlotWithTheScenarioDrawsAFigurePerPortAndAPageOfThemAll) {
+  const fs::path dir = scratchDir();
+  const fs::path scenario = writeFile(dir / "s.yaml", kScenario);
+  ASSERT_EQ(runMechsim("run '" + scenario.string() + "' -o '" + (dir / "r.csv").string() + "'" + kPlugins).exitCode, 0);
+  const CommandResult r = runMechsim("plot '" + (dir / "r.csv").string() + "' --scenario '" + scenario.string() +
+                                     "' --html '" + (dir / "r.html").string() + "'" + kPlugins);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  // src and g have the ports out; fixture.busy's output is in no port.
+  for (const char* png : {"r_src_out.png", "r_b1_1.png", "r_b2_1.png", "r_g_out.png"})
+    EXPECT_EQ(readFile(dir / png).substr(0, 4), "\x89PNG") << png;
+  EXPECT_FALSE(fs::exists(dir / "r_src_m.png"));
+  const std::string page = readFile(dir / "r.html");
+  EXPECT_THAT(page, HasSubstr("<a href=\"#figure3\">g.out</a>"));
+  // Four PNG images inline; the page needs no other file.
+  std::size_t images = 0;
+  for (auto at = page.find("src=\"data:image/png;base64,iVBORw0KGgo"); at != std::string::npos;  // the PNG signature
+       at = page.find("src=\"data:image/png;base64,iVBORw0KGgo", at + 1))
+    ++images;
+  EXPECT_EQ(images, 4u);
+  // Plot options of the other kind of results file are refused.
+  const CommandResult wrong = runMechsim("plot '" + (dir / "r.csv").string() + "' --heatmap");
+  EXPECT_EQ(wrong.exitCode, 2);
+  EXPECT_THAT(wrong.output, HasSubstr("--heatmap are for a sweep's HDF5 file"));
+  const CommandResult over = runMechsim("plot '" + (dir / "r.csv").string() + "' --html '" + (dir / "r.csv").string() + "'");
+  EXPECT_EQ(over.exitCode, 1);
+  EXPECT_THAT(over.output, HasSubstr("the results"));
+}
+
 TEST(Cli, PlotWithoutGnuplotFailsClearly) {
   const fs::path dir = scratchDir();
   writeFile(dir / "r.csv", "time [s],a.x [m]\n0,1\n");

@@ -175,6 +175,48 @@ TEST(Isolation, EveryCallAnswersAsTheComponentItself) {
   EXPECT_EQ(drive(w), expected);
 }
 
+// While stepping, a set travels with the next call and doStep's answer brings the outputs: a get after
+// a set still sees the set (total = count + n follows n at once), and a set the component refuses
+// fails the call it travelled with, naming the set and carrying the component's own message.
+TEST(Isolation, SetsWhileSteppingTravelWithTheNextCall) {
+  const std::string yaml = "experiment: {stop: 1, step: 0.5}\ncomponents:\n  - {name: t, kind: fixture.typed, parameters: {count: 9}}\n";
+  Diagram local = Diagram::build(parseScenario(yaml, "s.yaml"), plugins());
+  Diagram isolated = Diagram::build(parseScenario(yaml, "s.yaml"), plugins(), {}, isolateAll());
+  Component& c = *local.instances()[0].component;
+  Component& w = *isolated.instances()[0].component;
+  const auto ref = [&](const char* name) { return findVariable(c.info(), name)->valueRef; };
+  const ValueRef n = ref("n"), total = ref("total"), steps = ref("steps"), count = ref("count");
+  const auto totalAfterSetting = [&](Component& x, std::int64_t value) {
+    EXPECT_EQ(x.setInt64(&n, 1, &value), Status::ok);
+    std::int64_t out = -1;
+    EXPECT_EQ(x.getInt64(&total, 1, &out), Status::ok);
+    return out;
+  };
+  for (Component* x : {&c, &w}) {
+    ASSERT_EQ(x->enterInitialization(1e-6, 0.0, 1.0), Status::ok);
+    ASSERT_EQ(x->exitInitialization(), Status::ok);
+  }
+  EXPECT_EQ(totalAfterSetting(w, 4), 13);
+  EXPECT_EQ(w.doStep(0.0, 0.5), Status::ok);
+  std::int64_t outs[2] = {0, 0};
+  const ValueRef both[] = {total, steps};
+  EXPECT_EQ(w.getInt64(both, 2, outs), Status::ok);  // from doStep's answer
+  EXPECT_EQ(outs[0], 13);
+  EXPECT_EQ(outs[1], 1);
+  EXPECT_EQ(totalAfterSetting(w, -3), 6);             // not the value doStep brought
+  EXPECT_EQ(totalAfterSetting(c, -3), 6);
+
+  const double nan = std::nan("");
+  const Status refused = c.setReal(&count, 1, &nan);  // a Float64 for an Int64
+  ASSERT_EQ(refused, Status::error);
+  const std::string message = c.lastMessage();
+  EXPECT_EQ(w.setReal(&count, 1, &nan), Status::ok);  // deferred
+  EXPECT_EQ(w.doStep(0.5, 0.5), Status::error);
+  EXPECT_EQ(w.lastMessage(), "setReal, made before this call: " + message);
+  EXPECT_EQ(w.getInt64(&steps, 1, outs), Status::ok);  // the step was not taken
+  EXPECT_EQ(outs[0], 1);
+}
+
 TEST(Isolation, ScenarioKeyIsCheckedLikeTheOthers) {
   try {
     parseScenario("experiment: {stop: 1, step: 0.5}\ncomponents:\n  - name: t\n    kind: fixture.typed\n"

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "host_test_support.hpp"
 #include "mechsim/host/sweep.hpp"
@@ -94,6 +95,31 @@ TEST(SweepCases, NormalDrawsHaveTheGivenMeanAndSd) {
   for (const auto& c : cases) squares += (c.values[0] - mean) * (c.values[0] - mean);
   EXPECT_NEAR(mean, 5.0, 0.057);
   EXPECT_NEAR(std::sqrt(squares / 19999.0), 2.0, 0.04);
+}
+
+// A disc axis draws points uniformly in area: all within the radius, the share inside half the
+// radius 1/4 (n = 20000: within 4 sqrt(p (1 - p) / n) = 0.0123), the mean at the centre (each
+// coordinate's sd is R / 2, so within 4 (R / 2) / sqrt(n) = 0.0141 R), and the engine's first two
+// draws give the first point: radius R sqrt(u1), angle 2 pi u2.
+TEST(SweepCases, DiscDrawsAreUniformInArea) {
+  const std::vector<SweepCase> cases =
+      expandCases(sweepOf("  - {set: [p.x, p.y], disc: [1, -2, 0.5]}\n", "samples: 20000\nseed: 7\n"));
+  ASSERT_EQ(cases.size(), 20000u);
+  std::mt19937_64 engine(7);
+  const double u1 = static_cast<double>(engine() >> 11) * 0x1.0p-53, u2 = static_cast<double>(engine() >> 11) * 0x1.0p-53;
+  EXPECT_EQ(cases[0].values, (std::vector<double>{1 + 0.5 * std::sqrt(u1) * std::cos(2 * M_PI * u2),
+                                                 -2 + 0.5 * std::sqrt(u1) * std::sin(2 * M_PI * u2)}));
+  double inner = 0, x = 0, y = 0;
+  for (const auto& c : cases) {
+    const double r = std::hypot(c.values[0] - 1, c.values[1] + 2);
+    EXPECT_LE(r, 0.5);
+    inner += r < 0.25;
+    x += c.values[0];
+    y += c.values[1];
+  }
+  EXPECT_NEAR(inner / 20000, 0.25, 0.0123);
+  EXPECT_NEAR(x / 20000, 1.0, 0.0141 * 0.5);
+  EXPECT_NEAR(y / 20000, -2.0, 0.0141 * 0.5);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "host_test_support.hpp"
+#include "mechsim/host/sweep_results.hpp"
 #include "sweep_hdf5_reader.hpp"
 
 namespace mechsim::host::test {
@@ -98,6 +99,35 @@ std::vector<std::string> withoutWallTime(const fs::path& csv) {
     lines.push_back(out);
   }
   return lines;
+}
+
+TEST(SweepCli, PlotReadsTheCasesTableAndDrawsAFigurePerMetric) {
+  const fs::path dir = scratchDir();
+  const SweepRun run = runSweep(kGridSweep, "", dir);
+  ASSERT_EQ(run.result.exitCode, 0) << run.result.output;
+  // The table read back by the host agrees with the test's own reader of the HDF5 C API.
+  const SweepTable table = readSweepTable(run.output);
+  const Hdf5Reader h5(run.output);
+  EXPECT_EQ(table.parameters, (std::vector<std::string>{"src.slope", "g.k"}));
+  EXPECT_EQ(table.metrics, (std::vector<std::string>{"final_y", "area", "peak"}));
+  EXPECT_EQ(table.parameterValues[1], h5.column("g.k"));
+  EXPECT_EQ(table.metricValues[2], h5.column("peak"));
+  EXPECT_EQ(table.status, h5.textColumn("status"));
+  EXPECT_THAT(table.metricDefinitions[1], HasSubstr("integral g.y0 (" + (dir / "s.yaml").string() + ":7)"));
+
+  const CommandResult plot = runMechsim("plot '" + run.output.string() + "' --heatmap --html '" + (dir / "p.html").string() + "'");
+  ASSERT_EQ(plot.exitCode, 0) << plot.output;
+  for (const char* png : {"r_final_y.png", "r_area.png", "r_peak.png"})
+    EXPECT_EQ(readFile(dir / png).substr(0, 4), "\x89PNG") << png;
+  EXPECT_THAT(readFile(dir / "r.gp"), HasSubstr("with image"));
+  EXPECT_THAT(readFile(dir / "p.html"), HasSubstr("<h2 id=\"figure2\">peak</h2>"));
+  const CommandResult unknown = runMechsim("plot '" + run.output.string() + "' --metric nope");
+  EXPECT_EQ(unknown.exitCode, 1);
+  EXPECT_THAT(unknown.output, HasSubstr("the sweep has no metric 'nope' (metrics: final_y, area, peak)"));
+  // An HDF5 file that is not a sweep's results.
+  const CommandResult record = runMechsim("plot '" + (dir / "r.h5.cases" / fs::directory_iterator(dir / "r.h5.cases")->path().filename()).string() + "'");
+  EXPECT_EQ(record.exitCode, 1);
+  EXPECT_THAT(record.output, HasSubstr("not a mechsim sweep results file"));
 }
 
 TEST(SweepCli, OneAndTwoJobsGiveTheSameResults) {

@@ -74,7 +74,7 @@ TEST(SweepFile, EveryErrorNamesFileLineAndKey) {
       {kHead + "vary: {a: 1}\n" + kMetric, "dir/s.yaml:2: vary must be a list"},
       {kHead + "vary:\n  - {values: [1]}\n" + kMetric, "dir/s.yaml:3: vary[0]: missing key 'set'"},
       {kHead + "vary:\n  - {set: ab, values: [1]}\n" + kMetric, "dir/s.yaml:3: vary[0].set: 'ab' is not of the form component.parameter"},
-      {kHead + "vary:\n  - {set: a.b}\n" + kMetric, "dir/s.yaml:3: vary[0]: no values (give one of: cases, linspace"},
+      {kHead + "vary:\n  - {set: a.b}\n" + kMetric, "dir/s.yaml:3: vary[0]: no values (give one of: cases, disc, linspace"},
       {kHead + "vary:\n  - {set: a.b, values: [1], linspace: [0, 1, 2]}\n" + kMetric,
        "dir/s.yaml:3: vary[0]: both 'values' and 'linspace'"},
       {kHead + "vary:\n  - {set: a.b, grid: [1]}\n" + kMetric, "dir/s.yaml:3: vary[0]: unknown key 'grid'"},
@@ -90,7 +90,17 @@ TEST(SweepFile, EveryErrorNamesFileLineAndKey) {
       {kHead + "vary:\n  - {set: a.b, uniform: [1, 1]}\nsamples: 2\n" + kMetric,
        "dir/s.yaml:3: vary[0].uniform: high must be greater than low"},
       {kHead + "vary:\n  - {set: a.b, normal: [0, -1]}\nsamples: 2\n" + kMetric, "dir/s.yaml:3: vary[0].normal: sd must be > 0"},
-      {kHead + "vary:\n  - {set: a.b, uniform: [0, 1]}\n" + kMetric, "dir/s.yaml:3: vary: a random axis (uniform or normal) needs 'samples'"},
+      {kHead + "vary:\n  - {set: a.b, uniform: [0, 1]}\n" + kMetric, "dir/s.yaml:3: vary: a random axis (uniform, normal or disc) needs 'samples'"},
+      {kHead + "vary:\n  - {set: a.b, disc: [0, 0, 1]}\nsamples: 2\n" + kMetric,
+       "dir/s.yaml:3: vary[0].set: a disc sets two parameters, e.g. [traj.end.x, traj.end.y]"},
+      {kHead + "vary:\n  - {set: [a.b, a.b], disc: [0, 0, 1]}\nsamples: 2\n" + kMetric,
+       "dir/s.yaml:3: vary[0].set: the disc's two parameters are both 'a.b'"},
+      {kHead + "vary:\n  - {set: [a.b, c], disc: [0, 0, 1]}\nsamples: 2\n" + kMetric,
+       "dir/s.yaml:3: vary[0].set: 'c' is not of the form component.parameter"},
+      {kHead + "vary:\n  - {set: [a.b, a.c], disc: [0, 1]}\nsamples: 2\n" + kMetric,
+       "dir/s.yaml:3: vary[0].disc must be [centre 1, centre 2, radius]"},
+      {kHead + "vary:\n  - {set: [a.b, a.c], disc: [0, 1, 0]}\nsamples: 2\n" + kMetric,
+       "dir/s.yaml:3: vary[0].disc: radius must be > 0"},
       {kHead + "vary:\n  - {set: a.b, values: [1]}\nsamples: 4\n" + kMetric, "dir/s.yaml:4: samples: no axis is random"},
       {kHead + "vary:\n  - {set: a.b, uniform: [0, 1]}\nsamples: 0\n" + kMetric, "dir/s.yaml:4: samples must be a whole number"},
       {kHead + "vary:\n  - {set: a.b, uniform: [0, 1]}\nsamples: 2\nseed: -1\n" + kMetric, "dir/s.yaml:5: seed must be a whole number"},
@@ -156,7 +166,7 @@ TEST(SweepFile, LoadRefusesWhatIsNotAFile) {
 TEST(SweepFile, ShippedStudiesAreValid) {
   const fs::path dir = fs::path(MECHSIM_SOURCE_DIR) / "scenarios" / "sweeps";
   const std::vector<std::pair<std::string, std::size_t>> studies = {
-      {"rus6_kp_kd.yaml", 16}, {"rus6_workspace.yaml", 16}, {"humanoid_step.yaml", 9}};
+      {"rus6_kp_kd.yaml", 16}, {"rus6_workspace.yaml", 64}, {"humanoid_step.yaml", 9}};
   for (const auto& [file, cases] : studies) {
     const Sweep s = loadSweep(dir / file);
     EXPECT_EQ(expandCases(s).size(), cases) << file;

@@ -17,6 +17,7 @@
 #include "mechsim/core/error.hpp"
 #include "mechsim/rus6/joint_space.hpp"
 #include "mechsim/rus6/simulation.hpp"
+#include "mechsim/rus6/singularity_report.hpp"
 #include "mechsim/rus6_plugin/components.hpp"
 #include "mechsim/sdk/solver_statistics.hpp"
 #include "model_component.hpp"
@@ -125,7 +126,15 @@ class PlantComponent final : public ModelComponent {
     restartPending_ = false;
     pendingY_.resize(0);
     const std::array<std::int64_t, rus6::kLegs> before = sigma_;
-    sim_->advanceTo(t + h);
+    try {
+      sim_->advanceTo(t + h);
+    } catch (const core::DaeError& e) {
+      // IDA gives up where a leg nears a singular pose (the edge of the workspace): name the leg.
+      std::ostringstream os;
+      os.precision(10);
+      os << e.what() << "; at t = " << t << " s " << rus6::singularityReport(sim_->state());
+      throw core::DaeError(os.str(), e.time());
+    }
     publish();
     reportBranchChanges(before, t + h);
   }

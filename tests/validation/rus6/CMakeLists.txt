@@ -3,7 +3,7 @@ mechsim_add_gtest(NAME rus6_validation_tests
   LINK mechsim::rus6_model)
 # The tracking scenario through the `mechsim` program, when the host and both plugins are built.
 if(TARGET mechsim AND TARGET mechsim_plugin_blocks AND TARGET mechsim_plugin_rus6)
-  mechsim_add_gtest(NAME rus6_scenario_tests SOURCES scenario_test.cpp LINK mechsim::core)
+  mechsim_add_gtest(NAME rus6_scenario_tests SOURCES scenario_test.cpp LINK mechsim::rus6_model)
   add_dependencies(rus6_scenario_tests mechsim mechsim_plugin_blocks mechsim_plugin_rus6)
   target_compile_definitions(rus6_scenario_tests PRIVATE MECHSIM_CLI="$<TARGET_FILE:mechsim>"
     RUS6_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -2,6 +2,8 @@
 // tracks the thesis trajectory within 1e-4 m and 1e-3 rad over 10 s (the scenario's
 // tracking.pose_error outputs, checked against the recorded poses) and keeps the constraints; the
 // results are bit-identical on one and on two threads (rus6.md §10 test 23).
+// scenarios/rus6_thesis_torques.yaml gives the torques of the model's own inverse dynamics along the
+// thesis trajectory, and an end position out of reach fails the run naming the leg.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -10,13 +12,17 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
 
 #include "mechsim/core/rotations.hpp"
 #include "mechsim/test/horizon.hpp"
+#include "rus6_test_helpers.hpp"
 
 namespace {
+
+using namespace mechsim::rus6;
 
 struct Csv {
   std::map<std::string, std::size_t> column;  // name without the unit
@@ -76,6 +82,45 @@ Csv runScenario(int threads, const std::string& stop = "") {
   std::filesystem::remove(out);
   if (!stop.empty()) std::filesystem::remove(scenario);
   return csv;
+}
+
+// The run's exit code and its output, stderr included.
+std::pair<int, std::string> runCli(const std::string& arguments) {
+  const auto log = std::filesystem::temp_directory_path() / ("rus6_cli_" + std::to_string(::getpid()) + ".log");
+  const std::string command = std::string(MECHSIM_CLI) + " " + arguments + " > " + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::filesystem::remove(log);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+TEST(Rus6Scenario, ThesisTorquesAreThoseOfTheInverseDynamicsAlongTheTrajectory) {
+  const auto out = std::filesystem::temp_directory_path() / ("rus6_thesis_torques_" + std::to_string(::getpid()) + ".csv");
+  const std::string scenario = std::string(RUS6_SCENARIO_DIR) + "/rus6_thesis_torques.yaml";
+  const auto [code, output] = runCli("run " + scenario + " -o " + out.string());
+  ASSERT_EQ(code, 0) << output;
+  const Csv csv = readCsv(out);
+  std::filesystem::remove(out);
+  ASSERT_EQ(csv.rows.size(), 10001u);
+  // Against rus6::inverseDynamics on rus6::thesisTrajectory, in assembly mode A (the component's
+  // default): the block's quintic and the model's are separate implementations of the same
+  // polynomial, and the CSV holds 17 digits, so they agree to rounding (1e-9 N.m on ~10 N.m).
+  const Model model = test::makeModel();
+  for (double t : {0.5, 2.5, 5.0, 7.5, 10.0}) {
+    const auto row = static_cast<std::size_t>(std::lround(t * 1000));
+    const Vector6d expected = test::trajectoryTorques(model, t, AssemblyMode::A);
+    for (int i = 0; i < kLegs; ++i)
+      EXPECT_NEAR(csv("id.leg" + std::to_string(i + 1) + ".tau")[row], expected[i], 1e-9) << "t = " << t << ", leg " << i + 1;
+  }
+  // 0.3 m off the axis the trajectory leaves the workspace: the run fails naming the leg and time.
+  const auto [outside, message] = runCli("run " + scenario + " --set traj.end.y=0.3 -o " + out.string());
+  EXPECT_EQ(outside, 1);
+  EXPECT_NE(message.find("at t = 6.116 s returned error: rus6.inverse_dynamics: evaluateOutputs: rus6 inverse kinematics: "
+                         "leg 1: S_1 out of reach of crank+rod"), std::string::npos) << message;
+  EXPECT_EQ(readCsv(out).rows.size(), 6116u);  // every row before the failing one
+  std::filesystem::remove(out);
 }
 
 TEST(Rus6Scenario, TrackingStaysWithinTheSpecBounds) {

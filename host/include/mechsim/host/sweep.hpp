@@ -12,21 +12,23 @@
 namespace mechsim::host {
 
 // How an axis gives its values. A grid axis (values, linspace, logspace, cases) has a fixed list;
-// a random axis (uniform, normal) draws one value per sample.
-enum class AxisKind { values, linspace, logspace, uniform, normal, cases };
+// a random axis (uniform, normal, disc) draws one value per sample (disc: a point, two values).
+enum class AxisKind { values, linspace, logspace, uniform, normal, cases, disc };
 
 struct SweepAxis {
   AxisKind kind = AxisKind::values;
   // The parameters it sets, as `--set` names them ("ctrl.kp", "plant.start.alpha_deg"): one, or a
   // column each of a cases CSV.
   std::vector<std::string> parameters;
-  // Grid: one row per point, a value per parameter. uniform: {{low, high}}; normal: {{mean, sd}}.
+  // Grid: one row per point, a value per parameter. uniform: {{low, high}}; normal: {{mean, sd}};
+  // disc: {{centre 1, centre 2, radius}}, the two parameters drawn uniformly over the disc.
   std::vector<std::vector<double>> rows;
   std::string where;
-  bool random() const noexcept { return kind == AxisKind::uniform || kind == AxisKind::normal; }
+  bool random() const noexcept { return kind == AxisKind::uniform || kind == AxisKind::normal || kind == AxisKind::disc; }
 };
 
 enum class MetricKind { max, min, max_abs, final, mean, rms, integral };
+const char* toString(MetricKind kind) noexcept;  // as in the sweep file: "max_abs"
 
 struct MetricSpec {
   std::string name;

@@ -26,4 +26,19 @@ std::vector<CaseRecord> writeSweepResults(const std::filesystem::path& output, c
 // The cases table as CSV: case, the parameters, status, message, wall_time [s], the metrics.
 void writeSummaryCsv(const std::filesystem::path& file, const Sweep& sweep, const std::vector<CaseRecord>& rows);
 
+// The `cases` table of a results file read back, column by column (for `mechsim plot`).
+struct SweepTable {
+  std::vector<std::string> parameters;               // the varied parameters, in sweep file order
+  std::vector<std::string> metrics;
+  std::vector<std::string> metricDefinitions;        // "max_abs id.tau (study.yaml:12)", per metric
+  std::vector<std::string> status;                   // per case: ok, failed, missing
+  std::vector<std::vector<double>> parameterValues;  // [parameter][case]
+  std::vector<std::vector<double>> metricValues;     // [metric][case], NaN unless ok
+};
+
+// Whether `file` starts with the HDF5 signature.
+bool isHdf5File(const std::filesystem::path& file);
+// Throws HostError naming the file if it is not a mechsim sweep results file or cannot be read.
+SweepTable readSweepTable(const std::filesystem::path& results);
+
 }  // namespace mechsim::host
