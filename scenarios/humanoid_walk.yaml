@@ -81,6 +81,7 @@ record:
   - plant.ground
   - plant.weld.holds
   - plant.weld.cop_inside_sole
+  - plant.weld.sole_margin
   - plant.left.stance
   - plant.right.stance
   - plant.constraint_residual

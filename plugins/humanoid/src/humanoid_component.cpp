@@ -93,12 +93,13 @@ void fromMotion(const humanoid::FrameMotion& m, FrameVariables& f) {
   f.twistRate = {m.alpha.x(), m.alpha.y(), m.alpha.z(), m.acceleration.x(), m.acceleration.y(), m.acceleration.z()};
 }
 
-void ContactMonitors::set(const Eigen::Vector3d& zmpPoint, bool normal, bool inside, bool friction) {
+void ContactMonitors::set(const Eigen::Vector3d& zmpPoint, bool normal, bool inside, bool friction, double margin) {
   for (int i = 0; i < 3; ++i) zmp[static_cast<std::size_t>(i)] = zmpPoint[i];
   normalPositive = normal;
   copInsideSole = inside;
   withinFriction = friction;
   holds = normal && inside && friction;
+  soleMargin = margin;
 }
 
 void HumanoidComponent::declareModelParameters() {
@@ -166,6 +167,10 @@ void HumanoidComponent::declareContactMonitors(ContactMonitors& m, const std::st
            addOutput("zmp.z", &m.zmp[2], "m", zmpDescription, sdk::dependsOn(dependsOn))});
   addOutput("weld.normal_positive", &m.normalPositive, normalDescription, sdk::dependsOn(dependsOn));
   addOutput("weld.cop_inside_sole", &m.copInsideSole, "true if the ZMP lies inside the sole rectangle",
+            sdk::dependsOn(dependsOn));
+  addOutput("weld.sole_margin", &m.soleMargin, "m",
+            "distance of the ZMP (the stance foot's centre of pressure) from the sole's nearest edge: negative "
+            "outside, -inf without a normal force or a stance foot; in double support the smaller of the two feet's",
             sdk::dependsOn(dependsOn));
   addOutput("weld.within_friction", &m.withinFriction, "true if |f_t| <= contact.friction f_n",
             sdk::dependsOn(dependsOn));

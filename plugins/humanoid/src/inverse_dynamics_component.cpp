@@ -1,5 +1,6 @@
 #include "mechsim/humanoid_plugin/inverse_dynamics_component.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "mechsim/core/error.hpp"
@@ -104,6 +105,7 @@ void InverseDynamicsComponent::evaluateOutputs() {
   for (int j = 0; j < humanoid::kJoints; ++j) tau_[static_cast<std::size_t>(j)] = result_.tau[j];
   for (int i = 0; i < 6; ++i) baseResidual_[static_cast<std::size_t>(i)] = result_.baseResidual[i];
   bool normal = true, inside = true, friction = true;
+  double margin = INFINITY;
   Eigen::Vector3d f = Eigen::Vector3d::Zero(), zmp = Eigen::Vector3d::Zero(), soles = Eigen::Vector3d::Zero();
   int active = 0;
   for (int s = 0; s < 2; ++s) {
@@ -116,6 +118,7 @@ void InverseDynamicsComponent::evaluateOutputs() {
     normal = normal && w.normalPositive;
     inside = inside && w.copInsideSole;
     friction = friction && w.withinFriction;
+    margin = std::min(margin, w.soleMargin);
     ++active;
     soles += w.cop;  // = S where the CoP is undefined
     // Centre of pressure of all stance feet: the force-weighted CoPs (the single CoP in single support).
@@ -128,7 +131,7 @@ void InverseDynamicsComponent::evaluateOutputs() {
   if (zmpDefined_) zmp /= f.z();
   else if (active > 0) zmp = soles / active;
   else zmp << q_.segment<2>(4), 0.0;
-  monitors_.set(zmp, normal, inside, friction);
+  monitors_.set(zmp, normal, inside, friction, active > 0 ? margin : -INFINITY);
 }
 
 }  // namespace mechsim::humanoid_plugin

@@ -184,13 +184,14 @@ void PlantComponent::evaluateOutputs() {
     humanoid::evaluateContact(model_->parameters(), pts.sole, data_->R[static_cast<std::size_t>(model_->leg(*st).foot)], w);
   } else {
     w.cop << q.segment<2>(4), 0.0;  // flight: no ZMP
+    w.soleMargin = -INFINITY;
   }
   for (int i = 0; i < 3; ++i) {
     wrench_[static_cast<std::size_t>(i)] = w.moment[i];
     wrench_[static_cast<std::size_t>(3 + i)] = w.force[i];
   }
   zmpDefined_ = w.copDefined;
-  monitors_.set(w.cop, w.normalPositive, w.copInsideSole, w.withinFriction);
+  monitors_.set(w.cop, w.normalPositive, w.copInsideSole, w.withinFriction, w.soleMargin);
 }
 
 std::vector<double> PlantComponent::saveInternalState() const { return fd_->saveState(); }

@@ -3,6 +3,8 @@
 // message naming the element.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "component_driver.hpp"
@@ -83,6 +85,13 @@ TEST(HumanoidComponents, ChainReproducesTheModelInThesisMode) {
   EXPECT_EQ(get(c.id, "weld.cop_inside_sole"), 0.0);
   EXPECT_LT(get(c.id, "zmp.y"), 0.2107 - 0.1);
   EXPECT_NEAR(get(c.id, "zmp.z"), 0.0, 1e-12);  // on the sole plane z = 0 (flat foot, S on the ground)
+  // The sole margin by hand: the ZMP relative to the stance sole point S (the flat left foot faces +x,
+  // so foot and world axes agree) against heel, toe and half width; about 0.045 - 0.2 m: outside.
+  const humanoid::HumanoidParameters& p = model.parameters();
+  const double x = get(c.id, "zmp.x") - g.ankle[0].position.x(), y = get(c.id, "zmp.y") - g.ankle[0].position.y();
+  const double margin = std::min({x + p.soleHeel, p.soleToe - x, p.soleHalfWidth - std::abs(y)});
+  EXPECT_LT(margin, -0.1);
+  EXPECT_NEAR(get(c.id, "weld.sole_margin"), margin, 1e-12);
 }
 
 TEST(HumanoidComponents, WeldedBaseAccelerationEqualsTheGaitsOwn) {

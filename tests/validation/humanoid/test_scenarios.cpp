@@ -219,6 +219,7 @@ TEST(HumanoidWalkScenario, TracksTheBalancedGaitWithTheZmpInsideTheSoleAndSmooth
   const auto lx = r.values("gait.left.foot.x [m]"), ly = r.values("gait.left.foot.y [m]");
   const auto rx = r.values("gait.right.foot.x [m]"), ry = r.values("gait.right.foot.y [m]");
   const auto inside = r.values("plant.weld.cop_inside_sole [1]");
+  const auto soleMargin = r.values("plant.weld.sole_margin [m]");
   const auto defined = r.values("plant.zmp.defined [1]"), idDefined = r.values("id.zmp.defined [1]");
   const auto residual = r.values("plant.constraint_residual [1]");
   // The model's documented default sole (parameters.hpp): 0.05 m heel, 0.256 m toe, 0.045 m half
@@ -239,6 +240,10 @@ TEST(HumanoidWalkScenario, TracksTheBalancedGaitWithTheZmpInsideTheSoleAndSmooth
     EXPECT_EQ(idDefined[i], 1.0) << t[i];
     EXPECT_GT(margin, 0.0) << "plant ZMP outside the default sole at t = " << t[i];
     EXPECT_EQ(inside[i], 1.0) << t[i];
+    // The plant's own margin, about the sole point of its welded foot rather than the gait's foothold:
+    // the two differ by where the foot was welded (the tracking error at touch-down: 8e-5 m at most
+    // in this run, 3e-5 m over most of it).
+    EXPECT_NEAR(soleMargin[i], margin, 1e-4) << t[i];
     // Inverse <-> forward: with the weld-consistent pelvis acceleration the plant's KKT weld force
     // under the inverse-dynamics torques is the inverse-dynamics ground wrench, so the two ZMPs agree
     // to the round-off of two 36 x 36 solves (1e-9 m).

@@ -24,13 +24,16 @@ struct FrameVariables {
   std::array<double, 6> twist{}, twistRate{};
 };
 
-// The balance monitors of the inverse dynamics and the plant: the ZMP (world) and the weld flags
-// (true = holds, false = would not hold in reality).
+// The balance monitors of the inverse dynamics and the plant: the ZMP (world), the weld flags
+// (true = holds, false = would not hold in reality) and the sole margin.
 struct ContactMonitors {
   std::array<double, 3> zmp{};
   bool normalPositive = true, copInsideSole = true, withinFriction = true, holds = true;
-  // The ZMP and the three flags; holds = all three.
-  void set(const Eigen::Vector3d& zmpPoint, bool normal, bool inside, bool friction);
+  // The smallest distance of a stance foot's centre of pressure from its sole's nearest edge [m]:
+  // negative outside, −∞ for a stance foot without a normal force.
+  double soleMargin = 0.0;
+  // The ZMP, the three flags and the margin; holds = all three flags.
+  void set(const Eigen::Vector3d& zmpPoint, bool normal, bool inside, bool friction, double margin);
 };
 
 // FrameVariables ↔ FrameMotion. The quaternion is normalised; one of norm below 1e-6 is refused
