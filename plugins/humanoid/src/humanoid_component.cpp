@@ -99,7 +99,7 @@ void ContactMonitors::set(const Eigen::Vector3d& zmpPoint, bool normal, bool ins
   copInsideSole = inside;
   withinFriction = friction;
   holds = normal && inside && friction;
-  soleMargin = margin;
+  soleMargin = std::isfinite(margin) ? margin : 0.0;
 }
 
 void HumanoidComponent::declareModelParameters() {
@@ -170,7 +170,7 @@ void HumanoidComponent::declareContactMonitors(ContactMonitors& m, const std::st
             sdk::dependsOn(dependsOn));
   addOutput("weld.sole_margin", &m.soleMargin, "m",
             "distance of the ZMP (the stance foot's centre of pressure) from the sole's nearest edge: negative "
-            "outside, -inf without a normal force or a stance foot; in double support the smaller of the two feet's",
+            "outside, 0 without a normal force or a stance foot; in double support the smaller of the two feet's",
             sdk::dependsOn(dependsOn));
   addOutput("weld.within_friction", &m.withinFriction, "true if |f_t| <= contact.friction f_n",
             sdk::dependsOn(dependsOn));

@@ -30,9 +30,9 @@ struct ContactMonitors {
   std::array<double, 3> zmp{};
   bool normalPositive = true, copInsideSole = true, withinFriction = true, holds = true;
   // The smallest distance of a stance foot's centre of pressure from its sole's nearest edge [m]:
-  // negative outside, −∞ for a stance foot without a normal force.
+  // negative outside; 0 (no margin left) where a CoP is undefined, as outputs stay finite.
   double soleMargin = 0.0;
-  // The ZMP, the three flags and the margin; holds = all three flags.
+  // The ZMP, the three flags and the margin (−∞: undefined); holds = all three flags.
   void set(const Eigen::Vector3d& zmpPoint, bool normal, bool inside, bool friction, double margin);
 };
 
