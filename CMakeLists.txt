@@ -68,6 +68,7 @@ add_subdirectory(models)
 add_subdirectory(plugins)
 add_subdirectory(host)
 add_subdirectory(fmi)
+add_subdirectory(conformance)
 # The command-line program with every in-tree plugin and the FMU binaries, no tests or benchmarks.
 add_custom_target(mechsim_runtime DEPENDS mechsim mechsim_plugin_rus6 mechsim_plugin_rrrur3
                                           mechsim_plugin_humanoid mechsim_plugin_blocks mechsim_fmu3 mechsim_fmu2)

@@ -76,15 +76,6 @@ target_link_libraries(mechsim PRIVATE mechsim::host mechsim_fmi_export mechsim_w
 # (and mechsim_runtime), not with the `mechsim` target alone, so the demo does not wait for them.
 target_compile_definitions(mechsim PRIVATE MECHSIM_FMU_BINARY_DIR="${MECHSIM_FMU_BINARY_DIR}")
 
-# The conformance kit (mechsim::conformance, mechsim::conformance_fmu) is defined under tests/, which is configured after
-# host/, so the choice between the real command and the "not built" one is deferred to the end of
-# the top-level directory.
-function(mechsim_host_add_conformance_command)
-  if(TARGET mechsim::conformance)
-    target_sources(mechsim PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/cli/conformance_command.cpp)
-    target_link_libraries(mechsim PRIVATE mechsim::conformance mechsim::conformance_fmu)
-  else()
-    target_sources(mechsim PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/cli/conformance_missing.cpp)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL mechsim_host_add_conformance_command)
+# `mechsim conformance` is the conformance kit's command (conformance/, mechsim::conformance).
+target_sources(mechsim PRIVATE cli/conformance_command.cpp)
+target_link_libraries(mechsim PRIVATE mechsim::conformance mechsim::conformance_fmu)

@@ -95,7 +95,7 @@ target_compile_definitions(fmi_import_tests PRIVATE
   MECHSIM_REFERENCE_FMUS="${MECHSIM_REFERENCE_FMUS}"
   MECHSIM_HOST_FIXTURE_DIR="${MECHSIM_HOST_FIXTURE_DIR}")
 
-# The conformance kit's FMU checks (tests/conformance/kit, fmu_runner.hpp): the good FMUs (both
+# The conformance kit's FMU checks (conformance/, fmu_runner.hpp): the good FMUs (both
 # hand-written ones, exported ones) pass every check; each broken FMU, a faulty variant of lag_gain/
 # or one edited in the test, fails exactly the check meant for its defect.
 mechsim_add_gtest(NAME fmi_conformance_tests SOURCES fmi_conformance_test.cpp

@@ -1,4 +1,4 @@
-// The conformance kit's FMU checks (tests/conformance/kit, `mechsim conformance X.fmu`): good FMUs
+// The conformance kit's FMU checks (conformance/, `mechsim conformance X.fmu`): good FMUs
 // pass every check; each broken FMU is failed by exactly the check meant for its defect (the others
 // pass, or are skipped because that check is their prerequisite). The broken FMUs are faulty builds
 // of the hand-written FMU (lag_gain/lag_gain_faults.h) or the hand-written FMU edited here.

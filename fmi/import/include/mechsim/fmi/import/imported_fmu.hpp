@@ -25,7 +25,7 @@ struct FmuLogMessage {
 // Where logger messages go. Called on whichever thread steps the instance: it must be thread-safe.
 using FmuLog = std::function<void(const FmuLogMessage&)>;
 
-// How an FMU is imported. The defaults are the host's; the conformance kit (tests/conformance/kit)
+// How an FMU is imported. The defaults are the host's; the conformance kit (conformance/)
 // changes them to see what the FMU itself does.
 struct ImportOptions {
   // false: every call goes to the FMU as it is, also one the FMI state machine forbids or a NaN value,
