@@ -214,11 +214,13 @@ class Run {
  private:
   // A parallel batch is about this much work of all islands together: enough that handing it to
   // another thread (about 1 us between spinning threads on this VM, tens of microseconds to wake
-  // one) and the step-to-step variation of a plant's cost (an IDA error-test failure, a Jacobian)
-  // are small against it. Two unequal plant loops (two_mechanisms.yaml) reached 0.85 of their
-  // load-balance bound with every batch on two threads at 1 ms, 0.95 at 4 ms. On one thread a
-  // batch hands nothing over; it is short so that the master's trials of one thread are short.
-  static constexpr double kBatchSeconds = 4e-3;
+  // one) and the variation of an island's cost over the steps of a batch (an IDA error-test failure,
+  // a Jacobian, a phase of the motion where one plant works harder) are small against it: the
+  // threads wait for each other once per batch. scenario_threads_bench, quiet 2-core VM: two unequal
+  // plant loops (two_mechanisms.yaml) at 4 / 16 / 64 ms reached 0.88 / 0.89 / 0.90-0.92 of their
+  // load-balance bound, two equal ones 0.85 / 0.95 / 0.93-0.94. On one thread a batch hands
+  // nothing over; it is short so that the master's trials of one thread are short.
+  static constexpr double kBatchSeconds = 64e-3;
   static constexpr double kSerialBatchSeconds = 0.5e-3;
   static constexpr double kMoveMargin = 0.05;
   // The choice of threads begins after this many steps on one thread: an integrator's first steps
