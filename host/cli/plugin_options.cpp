@@ -10,8 +10,9 @@ std::vector<std::filesystem::path> searchPath(Arguments& args) {
   return host::PluginRegistry::defaultSearchPath(extra);
 }
 
-host::PluginRegistry loadPlugins(const std::vector<std::filesystem::path>& path, bool warn) {
-  host::PluginRegistry registry(path);
+host::PluginRegistry loadPlugins(const std::vector<std::filesystem::path>& path, bool warn,
+                                 host::PluginRegistry::Probe probe) {
+  host::PluginRegistry registry(path, probe);
   if (warn) {
     for (const auto& w : registry.warnings()) std::cerr << "mechsim: warning: " << w << "\n";
     for (const auto& f : registry.failures()) std::cerr << "mechsim: warning: " << f.reason << "\n";

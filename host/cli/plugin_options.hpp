@@ -11,6 +11,7 @@ namespace mechsim::cli {
 
 std::vector<std::filesystem::path> searchPath(Arguments& args);
 // With `warn`, every load failure is printed to stderr as a warning; the command goes on.
-host::PluginRegistry loadPlugins(const std::vector<std::filesystem::path>& path, bool warn = true);
+host::PluginRegistry loadPlugins(const std::vector<std::filesystem::path>& path, bool warn = true,
+                                 host::PluginRegistry::Probe probe = host::PluginRegistry::Probe::inChild);
 
 }  // namespace mechsim::cli

@@ -69,7 +69,9 @@ int runOneCase(const Options& o, std::size_t id, const std::filesystem::path& re
   const host::SweepBase base = host::loadSweepBase(sweep);
   const std::vector<host::SweepCase> cases = host::expandCases(sweep);
   if (id >= cases.size()) throw host::HostError("--run-case " + std::to_string(id) + ": the sweep has " + std::to_string(cases.size()) + " cases");
-  const host::PluginRegistry plugins = loadPlugins(o.pluginPath, false);
+  // The sweep probed these files before it started any case; a plugin that crashes here ends only
+  // this case, which the sweep records as failed.
+  const host::PluginRegistry plugins = loadPlugins(o.pluginPath, false, host::PluginRegistry::Probe::unprobed);
   host::writeCaseRecord(record, host::runCase(sweep, base, cases[id], plugins));
   return 0;
 }

@@ -123,7 +123,7 @@ std::vector<fs::path> PluginRegistry::defaultSearchPath(const std::vector<fs::pa
   return path;
 }
 
-PluginRegistry::PluginRegistry(const std::vector<fs::path>& searchPath) {
+PluginRegistry::PluginRegistry(const std::vector<fs::path>& searchPath, Probe probe) : probe_(probe) {
   for (const auto& p : searchPath) addPath(p);
 }
 
@@ -162,7 +162,8 @@ bool PluginRegistry::addFile(const fs::path& file) {
   // Generous for a load (tens of milliseconds), short enough that a hanging file does not look like a hung host.
   constexpr std::chrono::milliseconds kProbeTimeout{10000};
   checkPermissions(file, "plugin file");
-  if (const std::string refused = probePluginInChild(file, kProbeTimeout); !refused.empty()) {
+  if (const std::string refused = probe_ == Probe::inChild ? probePluginInChild(file, kProbeTimeout) : std::string();
+      !refused.empty()) {
     failures_.push_back({file, refused});
     return false;
   }

@@ -72,9 +72,16 @@ class PluginRegistry {
   static std::vector<std::filesystem::path> defaultSearchPath(
       const std::vector<std::filesystem::path>& extra = {});
 
+  // Whether each file is first loaded in a child process (plugin_probe.hpp) so that a file that
+  // crashes or hangs at load is a LoadFailure instead of the end of this process. `unprobed` is for
+  // a process whose crash harms only itself and whose parent probed the same files: a sweep's case
+  // process (the parent records a crash as the case's failure), where the probes doubled the cost
+  // of loading the plugins, most of a short case's time.
+  enum class Probe { inChild, unprobed };
+
   PluginRegistry() = default;
   // Discovers every plugin along `searchPath` (folders, or single plugin files).
-  explicit PluginRegistry(const std::vector<std::filesystem::path>& searchPath);
+  explicit PluginRegistry(const std::vector<std::filesystem::path>& searchPath, Probe probe = Probe::inChild);
 
   // Loads every file with the platform's shared-library suffix in `folder` (sorted by name), or
   // `folder` itself if it is a file. Failures are recorded, never thrown.
@@ -104,6 +111,7 @@ class PluginRegistry {
   std::shared_ptr<Mechanism> createMechanism(const std::string& pluginName) const;
 
  private:
+  Probe probe_ = Probe::inChild;
   std::vector<std::shared_ptr<const Plugin>> plugins_;
   std::vector<LoadFailure> failures_;
   std::vector<std::string> warnings_;
