@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include "mechsim/core/error.hpp"
+#include "mechsim/core/rotations.hpp"
 #include "mechsim/rrrur3/thesis_trajectory.hpp"
 
 namespace mechsim::rrrur3_plugin {
@@ -49,6 +50,18 @@ PlantComponent::PlantComponent() : Rrrur3Component(kKind, kDescription) {
   // Declared last so that earlier value references stay those of version 1.0.
   addParameter("jacobian_reuse", &jacobianReuse_, "1", sdk::kJacobianReuseDescription);
   declareSolverStatistics(solver_);
+  // The task-space ports of every parallel-robot plant (rus6.plant has the same), so that a
+  // controller written for one connects to the other: pose (x, y, z and the Z-Y-Z angles),
+  // quaternion (scalar first), linear and angular velocity, all in the world frame. Declared after
+  // the version-1.0 variables, whose value references stay.
+  std::vector<ValueRef> zyz;
+  const char* angles[3] = {"platform.psi", "platform.theta", "platform.phi"};
+  for (int k = 0; k < 3; ++k)
+    zyz.push_back(addOutput(angles[k], &zyz_[k], "rad",
+                            "platform orientation as Z-Y-Z angles, world (phi := 0 where sin(theta) < 1e-9)", sdk::stateOnly));
+  addPort("pose", Causality::output, {refs[0], refs[1], refs[2], zyz[0], zyz[1], zyz[2]});
+  addPort("quaternion", Causality::output, {refs.begin() + 3, refs.begin() + 7});
+  addPort("linear_velocity", Causality::output, {refs.begin() + 7, refs.begin() + 10});
 }
 
 void PlantComponent::onEnterInitialization(double tolerance, double, double) {
@@ -86,6 +99,7 @@ void PlantComponent::publish() {
   platform_[4] = quat.x();
   platform_[5] = quat.y();
   platform_[6] = quat.z();
+  Eigen::Map<Eigen::Vector3d>(zyz_.data()) = core::matrixToZyz(pose.R);
   Eigen::Map<Vector6d>(platform_.data() + 7) = twist;
   Eigen::Map<JointVector>(joints_.data()) = plant_->q();
   Eigen::Map<JointVector>(joints_.data() + 18) = plant_->v();

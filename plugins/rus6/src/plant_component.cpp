@@ -47,8 +47,9 @@ class PlantComponent final : public ModelComponent {
     const char* units[3][2] = {{"m", "rad"}, {"m/s", "rad/s"}, {"m/s2", "rad/s2"}};
     const char* suffix[3] = {"", "_dot", "_ddot"};
     const char* ports[3] = {"pose", "velocity", "acceleration"};
+    std::vector<ValueRef> tasks[3];
     for (int level = 0; level < 3; ++level) {
-      std::vector<ValueRef> port;
+      std::vector<ValueRef>& port = tasks[level];
       const auto names = taskNames(suffix[level]);
       for (int c = 0; c < 6; ++c)
         port.push_back(addOutput(names[c], &task_[level][c], units[level][c / 3],
@@ -64,6 +65,10 @@ class PlantComponent final : public ModelComponent {
                                 "platform angular velocity, world", sdk::stateOnly));
     addPort("quaternion", Causality::output, quaternion);
     addPort("angular_velocity", Causality::output, omega);
+    // With pose, quaternion and angular_velocity, the task-space ports of every parallel-robot
+    // plant (rrrur3.plant has the same), so that a controller written for one connects to the other.
+    addPort("position", Causality::output, {tasks[0][0], tasks[0][1], tasks[0][2]});
+    addPort("linear_velocity", Causality::output, {tasks[1][0], tasks[1][1], tasks[1][2]});
     const char* jointPorts[2] = {"joints", "joint_rates"};
     for (int level = 0; level < 2; ++level) {
       std::vector<ValueRef> port;

@@ -30,6 +30,7 @@ class PlantComponent final : public Rrrur3Component {
   std::array<double, 12> initial_{};  // pose and rates (x, y, z, alpha, beta, gamma and their rates)
   std::array<double, 6> torque_{};
   std::array<double, 13> platform_{};  // position 3, quaternion 4, velocity 3, angular velocity 3
+  std::array<double, 3> zyz_{};        // the orientation as Z-Y-Z angles, for the pose port
   std::array<double, 36> joints_{};
   double residual_ = 0.0, energy_ = 0.0;
   double tolerance_ = 0.0;
