@@ -3,4 +3,4 @@
 # scenarios' real-time factors are in tests/bench/realtime.
 find_package(benchmark REQUIRED)
 add_executable(rrrur3_bench rrrur3_bench.cpp)
-target_link_libraries(rrrur3_bench PRIVATE mechsim::rrrur3 benchmark::benchmark_main mechsim_warnings)
+target_link_libraries(rrrur3_bench PRIVATE mechsim::rrrur3_model benchmark::benchmark_main mechsim_warnings)
