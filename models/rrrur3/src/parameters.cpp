@@ -134,6 +134,20 @@ double Parameters::get(const std::string& name) const {
   return *storage;
 }
 
+std::string Parameters::unit(const std::string& name) {
+  if (name == "thesis_z57" || name == "platform_cog_at_centre" || name == "fe_world_fixed") return "1";
+  if (name == "g") return "m/s2";
+  if (name == "m5") return "kg";
+  if (name == "xG5" || name == "yG5" || name == "zG5") return "m";
+  int chain = -1;
+  Parameters probe;
+  if (!field(probe, name, chain)) throw core::InvalidInputError("rrrur3: unknown parameter '" + name + "'");
+  const std::string symbol = chain < 0 ? name : name.substr(7);  // "chain2.beta32" -> "beta32"
+  if (symbol.rfind("beta", 0) == 0) return "rad";                // the angles of Table 2.6.1
+  if (symbol.size() == 2 && symbol[0] == 'm') return "kg";       // m1 ... m4
+  return "m";                                                     // lengths, levers, centres of mass
+}
+
 std::vector<std::string> Parameters::names() {
   std::vector<std::string> all = {"m5", "xG5", "yG5", "zG5", "g", "thesis_z57", "platform_cog_at_centre",
                                   "fe_world_fixed"};

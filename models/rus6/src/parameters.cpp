@@ -71,10 +71,12 @@ Parameters defaultSet() {
   return p;
 }
 
-// A named scalar slot. `dependents` marks primaries whose change recomputes the moment arms.
+// A named scalar slot and its SI unit. `dependents` marks primaries whose change recomputes the
+// moment arms.
 struct Slot {
   std::string name;
   std::function<double&(Parameters&)> ref;
+  const char* unit;
   bool dependents = false;
 };
 
@@ -82,18 +84,18 @@ const char* const kAxes = "xyz";
 
 std::vector<Slot> makeSlots() {
   std::vector<Slot> s;
-  auto scalar = [&](const std::string& name, double Parameters::*m, bool dependents = false) {
-    s.push_back({name, [m](Parameters& p) -> double& { return p.*m; }, dependents});
+  auto scalar = [&](const std::string& name, double Parameters::*m, const char* unit, bool dependents = false) {
+    s.push_back({name, [m](Parameters& p) -> double& { return p.*m; }, unit, dependents});
   };
-  scalar("g", &Parameters::g);
-  scalar("f_t", &Parameters::ft);
-  scalar("m_t", &Parameters::mt);
-  scalar("m2", &Parameters::m2);
-  scalar("m3", &Parameters::m3);
-  scalar("m_p", &Parameters::mp);
-  scalar("m_c", &Parameters::mc);
-  scalar("d_G2", &Parameters::dG2, true);
-  scalar("d_G3", &Parameters::dG3, true);
+  scalar("g", &Parameters::g, "m/s2");
+  scalar("f_t", &Parameters::ft, "N");
+  scalar("m_t", &Parameters::mt, "N.m");
+  scalar("m2", &Parameters::m2, "kg");
+  scalar("m3", &Parameters::m3, "kg");
+  scalar("m_p", &Parameters::mp, "kg");
+  scalar("m_c", &Parameters::mc, "kg");
+  scalar("d_G2", &Parameters::dG2, "m", true);
+  scalar("d_G3", &Parameters::dG3, "m", true);
   const std::pair<const char*, double LegGeometry::*> legFields[] = {
       {"d3", &LegGeometry::d3},         {"d6", &LegGeometry::d6},       {"d9", &LegGeometry::d9},
       {"d14", &LegGeometry::d14},       {"delta2", &LegGeometry::delta2}, {"delta4", &LegGeometry::delta4},
@@ -104,7 +106,8 @@ std::vector<Slot> makeSlots() {
       const std::string f = field;
       const bool dependents = f == "d6" || f == "d9" || f == "d14";
       s.push_back({"leg" + std::to_string(i + 1) + "." + f,
-                   [i, member = member](Parameters& p) -> double& { return p.legs[i].*member; }, dependents});
+                   [i, member = member](Parameters& p) -> double& { return p.legs[i].*member; },
+                   f.rfind("delta", 0) == 0 ? "rad" : "m", dependents});
     }
   const std::pair<const char*, Eigen::Matrix3d Parameters::*> tensors[] = {
       {"I25", &Parameters::I25}, {"I38", &Parameters::I38}, {"I_pp", &Parameters::Ipp}, {"I_cp", &Parameters::Icp}};
@@ -112,18 +115,18 @@ std::vector<Slot> makeSlots() {
     for (int r = 0; r < 3; ++r)
       for (int c = r; c < 3; ++c)
         s.push_back({std::string(tensor) + "." + kAxes[r] + kAxes[c],
-                     [member = member, r, c](Parameters& p) -> double& { return (p.*member)(r, c); }});
+                     [member = member, r, c](Parameters& p) -> double& { return (p.*member)(r, c); }, "kg.m2"});
   const std::pair<const char*, Eigen::Vector3d Parameters::*> points[] = {{"l_t", &Parameters::lt},
                                                                           {"l_f", &Parameters::lf}};
   for (const auto& [point, member] : points)
     for (int k = 0; k < 3; ++k)
       s.push_back({std::string(point) + "." + kAxes[k],
-                   [member = member, k](Parameters& p) -> double& { return (p.*member)[k]; }});
+                   [member = member, k](Parameters& p) -> double& { return (p.*member)[k]; }, "m"});
   const std::pair<const char*, double Thresholds::*> thresholds[] = {
       {"eps_K", &Thresholds::epsK}, {"eps_D", &Thresholds::epsD}, {"eps_U", &Thresholds::epsU},
       {"eps_S", &Thresholds::epsS}, {"eps_II", &Thresholds::epsII}};
   for (const auto& [name, member] : thresholds)
-    s.push_back({name, [member = member](Parameters& p) -> double& { return p.eps.*member; }});
+    s.push_back({name, [member = member](Parameters& p) -> double& { return p.eps.*member; }, "1"});
   return s;
 }
 
@@ -156,6 +159,12 @@ Parameters parameterSet(const std::string& name) {
   if (name == "default") return defaultSet();
   if (name == "thesis") return thesisSet();
   throw core::InvalidInputError("rus6: unknown parameter set '" + name + "' (known: 'default', 'thesis')");
+}
+
+std::string parameterUnit(const std::string& name) {
+  const Slot* slot = isLegField(name) ? findSlot("leg1." + name) : findSlot(name);
+  if (!slot) unknown(name);
+  return slot->unit;
 }
 
 std::vector<std::string> parameterNames() {

@@ -19,13 +19,6 @@ const std::vector<std::string> kModelParameters = {
     "m5", "xG5", "yG5", "zG5", "g"};
 // The model's on/off options (rrrur3.md §4.2), Booleans declared right after the Float64 parameters.
 const char* kModelOptions[3] = {"thesis_z57", "platform_cog_at_centre", "fe_world_fixed"};
-
-std::string unitOf(const std::string& name) {
-  if (name.rfind("beta", 0) == 0) return "rad";
-  if (name[0] == 'm' && name.size() == 2) return "kg";
-  if (name == "g") return "m/s2";
-  return "m";
-}
 }  // namespace
 
 std::string jointName(int chain, int joint, const char* prefix) {
@@ -51,7 +44,7 @@ void Rrrur3Component::declareModelParameters() {
   parameterValues_.resize(parameterNames_.size());  // sized once: variables bind to its elements
   for (std::size_t k = 0; k < parameterNames_.size(); ++k) {
     parameterValues_[k] = defaults.get(parameterNames_[k]);
-    parameterRefs_.push_back(addParameter(parameterNames_[k], &parameterValues_[k], unitOf(parameterNames_[k]),
+    parameterRefs_.push_back(addParameter(parameterNames_[k], &parameterValues_[k], rrrur3::Parameters::unit(parameterNames_[k]),
                                           "rrrur3 model parameter (docs/mechanisms/rrrur3.md §4), all chains; "
                                           "overrides the chosen set when set"));
   }

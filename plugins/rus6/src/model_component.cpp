@@ -12,17 +12,6 @@ namespace {
 const char* const kTask[6] = {"x", "y", "z", "psi", "theta", "phi"};
 const char* const kJoints[6] = {"theta5", "theta7", "theta8", "theta10", "theta11", "theta12"};
 
-std::string unitOf(const std::string& name) {
-  if (name.find("delta") != std::string::npos) return "rad";
-  if (name.rfind("eps_", 0) == 0) return "1";
-  if (name == "g") return "m/s2";
-  if (name == "f_t") return "N";
-  if (name == "m_t") return "N.m";
-  if (name[0] == 'm') return "kg";
-  if (name[0] == 'I') return "kg.m2";
-  return "m";
-}
-
 }  // namespace
 
 ModelComponent::ModelComponent(std::string kind, std::string description, const std::vector<std::string>& excluded)
@@ -41,7 +30,7 @@ ModelComponent::ModelComponent(std::string kind, std::string description, const 
                 itemsNamed(rus6::parameterSetNames()));
   for (std::size_t k = 0; k < names_.size(); ++k) {
     values_[k] = rus6::getParameter(defaults, names_[k]);
-    refs_.push_back(addParameter(names_[k], &values_[k], unitOf(names_[k].substr(names_[k].find('.') + 1)),
+    refs_.push_back(addParameter(names_[k], &values_[k], rus6::parameterUnit(names_[k]),
                                  "rus6 parameter (rus6.md §4); overrides the chosen set when set"));
   }
   asEnumeration(addParameter("assembly_mode", &assemblyMode_, "assembly branch of every leg (rus6.md §5)"),

@@ -2,6 +2,8 @@
 // of rus6.md §4.5 and the rus6.md §7.6 refusal of non-physical inertias.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "mechsim/core/error.hpp"
 #include "mechsim/rus6/model.hpp"
 
@@ -84,6 +86,23 @@ TEST(Rus6Parameters, ForwardDynamicsRefusesTheThesisPlatformInertia) {
   p.Ipp = Eigen::Vector3d(0.01, 0.01, 0.05).asDiagonal();
   const std::string triangle = messageOf([&] { requirePhysicalInertias(p); });
   EXPECT_NE(triangle.find("triangle inequality"), std::string::npos) << triangle;
+}
+
+}  // namespace
+
+namespace {
+
+// The units the variable tables (and exported FMUs) show come from the model's own table, one per
+// kind of quantity of rus6.md §4; the inertia tensors once showed "m" from a rule on the name.
+TEST(Rus6Parameters, EveryNameHasItsSiUnit) {
+  const std::pair<const char*, const char*> expected[] = {
+      {"g", "m/s2"},       {"f_t", "N"},           {"m_t", "N.m"},      {"m_p", "kg"},   {"m2", "kg"},
+      {"d_G3", "m"},       {"leg3.delta4", "rad"}, {"delta13", "rad"},  {"leg6.d9", "m"}, {"l_a", "m"},
+      {"I25.xx", "kg.m2"}, {"I_pp.yz", "kg.m2"},   {"I_cp.zz", "kg.m2"}, {"l_t.x", "m"}, {"eps_II", "1"}};
+  for (const auto& [name, unit] : expected) EXPECT_EQ(parameterUnit(name), unit) << name;
+  const std::set<std::string> si = {"m", "rad", "kg", "kg.m2", "N", "N.m", "m/s2", "1"};
+  for (const auto& name : parameterNames()) EXPECT_TRUE(si.count(parameterUnit(name))) << name;
+  EXPECT_THROW(parameterUnit("I25.xw"), InvalidInputError);
 }
 
 }  // namespace

@@ -45,6 +45,9 @@ struct Parameters {
   double get(const std::string& name) const;
   // Every settable name, chain-specific ones included.
   static std::vector<std::string> names();
+  // The SI unit of a settable name ("m", "rad", "kg", "m/s2"; "1" for the on/off options), for
+  // variable tables; throws InvalidInputError naming it if unknown.
+  static std::string unit(const std::string& name);
 };
 
 // The thesis's external platform load F_e = [f; m] (§3.2.6): [0, 0, 2 N, 0, 0, 0.5 N·m].

@@ -58,6 +58,9 @@ const std::vector<std::string>& parameterSetNames();
 void setParameter(Parameters& p, const std::string& name, double value);
 // Every name setParameter accepts, for documentation and plugin variable tables.
 std::vector<std::string> parameterNames();
+// The SI unit of a name setParameter accepts ("m", "rad", "kg", "kg.m2", "N", "N.m", "m/s2", "1" for
+// the thresholds); throws InvalidInputError naming it if unknown.
+std::string parameterUnit(const std::string& name);
 double getParameter(const Parameters& p, const std::string& name);
 
 // rus6.md §4.5: dependent values within 1e-12 m, positive lengths and masses, symmetric inertias, g ≥ 0.
