@@ -16,7 +16,7 @@ option(MECHSIM_FUZZ "Build the libFuzzer programs of tests/fuzz (clang; with MEC
 option(MECHSIM_BUILD_TESTS "Build the test suites" ON)
 option(MECHSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 set(MECHSIM_ANCHORS_PREFIX "" CACHE PATH
-    "Install prefix holding RBDL and Pinocchio (built outside this repository); builds bench_core_anchors")
+    "Install prefix holding RBDL and Pinocchio (built outside this repository); builds core_anchors_bench")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED)

@@ -1,1 +1,1 @@
-mechsim_add_gtest(NAME test_core_tree SOURCES test_tree_dynamics.cpp test_body_frame_algorithms.cpp test_argument_sizes.cpp LINK mechsim::core)
+mechsim_add_gtest(NAME core_tree_unit_tests SOURCES tree_dynamics_test.cpp body_frame_algorithms_test.cpp argument_sizes_test.cpp LINK mechsim::core)

@@ -1,3 +1,3 @@
-mechsim_add_gtest(NAME test_humanoid_plugin
-  SOURCES test_components.cpp test_mechanism.cpp test_component_robustness.cpp test_interface.cpp test_messages.cpp test_visuals.cpp
+mechsim_add_gtest(NAME humanoid_plugin_tests
+  SOURCES components_test.cpp mechanism_test.cpp component_robustness_test.cpp interface_test.cpp messages_test.cpp visuals_test.cpp
   LINK mechsim_humanoid_components)

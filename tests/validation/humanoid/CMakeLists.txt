@@ -1,12 +1,12 @@
-mechsim_add_gtest(NAME test_humanoid_model
-  SOURCES test_model_and_ik.cpp test_dynamics.cpp test_gait.cpp test_balance.cpp test_forward_dynamics.cpp test_double_support.cpp test_parameter_sets.cpp test_thesis_shapes.cpp test_zyz_form.cpp test_toe_unlock.cpp test_leg_chains.cpp test_closed_loop.cpp
+mechsim_add_gtest(NAME humanoid_validation_tests
+  SOURCES model_and_ik_test.cpp dynamics_test.cpp gait_test.cpp balance_test.cpp forward_dynamics_test.cpp double_support_test.cpp parameter_sets_test.cpp thesis_shapes_test.cpp zyz_form_test.cpp toe_unlock_test.cpp leg_chains_test.cpp closed_loop_test.cpp
   LINK mechsim::humanoid_model)
 
 # Scenario files run through the real command-line program and plugin.
-mechsim_add_gtest(NAME test_humanoid_scenarios SOURCES test_scenarios.cpp LINK mechsim::humanoid_model)
-target_compile_definitions(test_humanoid_scenarios PRIVATE
+mechsim_add_gtest(NAME humanoid_scenario_tests SOURCES scenarios_test.cpp LINK mechsim::humanoid_model)
+target_compile_definitions(humanoid_scenario_tests PRIVATE
   MECHSIM_BINARY="$<TARGET_FILE:mechsim>" MECHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(test_humanoid_scenarios mechsim mechsim_plugin_humanoid)
+add_dependencies(humanoid_scenario_tests mechsim mechsim_plugin_humanoid)
 if(TARGET mechsim_plugin_blocks)  # controller.pd22 of the walk scenario
-  add_dependencies(test_humanoid_scenarios mechsim_plugin_blocks)
+  add_dependencies(humanoid_scenario_tests mechsim_plugin_blocks)
 endif()

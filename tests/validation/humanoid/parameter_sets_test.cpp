@@ -1,7 +1,7 @@
 // V37: the parameter sets `default` and `thesis` differ only in id.mode (humanoid.md §6.5). Checked on the
 // echo (every key, 17 digits) and on the behaviour: the thesis set switched back to physical mode
 // gives bit-identical inverse dynamics to the default set, so no hidden field differs either.
-// V36 (the rules of humanoid.md §6.6 not already in test_model_and_ik.cpp): non-PSD and massless-with-inertia
+// V36 (the rules of humanoid.md §6.6 not already in model_and_ik_test.cpp): non-PSD and massless-with-inertia
 // bodies rejected, a left key in a file mirrored when its right key is absent, geometry keys shared.
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Core tree algorithms on the reference chain (30 revolute joints): recursive Newton–Euler,
 // composite-rigid-body mass matrix, articulated-body forward dynamics and forward dynamics by
 // CRBA + Cholesky. Prints the reference torques at full precision first, so anyone can compare
-// them with another library (bench_core_anchors does, with RBDL and Pinocchio).
+// them with another library (core_anchors_bench does, with RBDL and Pinocchio).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>

@@ -180,7 +180,7 @@ BENCHMARK(BM_Aba_Pinocchio)->ArgName("world")->Arg(0)->Arg(1);
 
 int main(int argc, char** argv) {
   if (!checkAgreement()) {
-    std::fprintf(stderr, "bench_core_anchors: the libraries disagree by more than 1e-10; not timing\n");
+    std::fprintf(stderr, "core_anchors_bench: the libraries disagree by more than 1e-10; not timing\n");
     return 1;
   }
   benchmark::Initialize(&argc, argv);
