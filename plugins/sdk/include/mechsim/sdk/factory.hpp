@@ -1,6 +1,8 @@
 #pragma once
 // Factories for a plugin's descriptor: construction may throw (it allocates the variable table),
 // the contract's factories may not, so a failure becomes nullptr.
+#include <memory>
+
 #include "mechsim/plugin.hpp"
 
 namespace mechsim::sdk {
@@ -18,6 +20,26 @@ template <class T>
 Mechanism* createMechanism() noexcept {
   try {
     return new T();
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+// The same for a plugin that keeps its component classes out of its headers and offers a function
+// that makes one (e.g. std::unique_ptr<Component> makePlantComponent()).
+template <std::unique_ptr<Component> (*make)()>
+Component* createComponentWith() noexcept {
+  try {
+    return make().release();
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+template <std::unique_ptr<Mechanism> (*make)()>
+Mechanism* createMechanismWith() noexcept {
+  try {
+    return make().release();
   } catch (...) {
     return nullptr;
   }
