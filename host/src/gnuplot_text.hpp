@@ -1,6 +1,5 @@
 #pragma once
 // What the gnuplot scripts of `mechsim plot` share: quoting, file-safe names and the terminal line.
-#include <cstddef>
 #include <string>
 
 
