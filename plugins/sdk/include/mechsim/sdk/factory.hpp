@@ -7,42 +7,36 @@
 
 namespace mechsim::sdk {
 
-template <class T>
-Component* createComponent() noexcept {
+// `make()`, or nullptr if it throws.
+template <class Product, class Make>
+Product* createOrNull(Make make) noexcept {
   try {
-    return new T();
+    return make();
   } catch (...) {
     return nullptr;
   }
 }
 
 template <class T>
+Component* createComponent() noexcept {
+  return createOrNull<Component>([] { return new T(); });
+}
+
+template <class T>
 Mechanism* createMechanism() noexcept {
-  try {
-    return new T();
-  } catch (...) {
-    return nullptr;
-  }
+  return createOrNull<Mechanism>([] { return new T(); });
 }
 
 // The same for a plugin that keeps its component classes out of its headers and offers a function
 // that makes one (e.g. std::unique_ptr<Component> makePlantComponent()).
 template <std::unique_ptr<Component> (*make)()>
 Component* createComponentWith() noexcept {
-  try {
-    return make().release();
-  } catch (...) {
-    return nullptr;
-  }
+  return createOrNull<Component>([] { return make().release(); });
 }
 
 template <std::unique_ptr<Mechanism> (*make)()>
 Mechanism* createMechanismWith() noexcept {
-  try {
-    return make().release();
-  } catch (...) {
-    return nullptr;
-  }
+  return createOrNull<Mechanism>([] { return make().release(); });
 }
 
 // The descriptor entry of a component class that declares `kKind` and `kDescription`.
