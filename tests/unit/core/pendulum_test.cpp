@@ -13,6 +13,7 @@
 #include "mechsim/core/dae_integrator.hpp"
 #include "mechsim/core/error.hpp"
 #include "mechsim/core/ggl_dae.hpp"
+#include "mechsim/test/cartesian_pendulum.hpp"
 #include "mechsim/test/ggl_jacobian_check.hpp"
 
 namespace mechsim::core {
@@ -20,31 +21,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// q = v = (x, y), y up, pivot at the origin. Φ = ½ (x² + y² − L²), so Φ_q = J = (x, y) and
-// J̇ v = |v|². massMatrix and jacobianRateTimesVelocity keep the base-class defaults, so that the
-// integration also exercises them (they are checked against the closed forms below).
-class CartesianPendulum : public ConstrainedSystem {
- public:
-  CartesianPendulum(double mass, double length, double gravity) : m_(mass), L_(length), g_(gravity) {}
-  int positionSize() const override { return 2; }
-  int velocitySize() const override { return 2; }
-  int constraintSize() const override { return 1; }
-  int inputSize() const override { return 0; }
-  void positionRate(ConstVectorRef, ConstVectorRef v, VectorRef qdot) const override { qdot = v; }
-  void constraints(ConstVectorRef q, VectorRef phi) const override { phi[0] = 0.5 * (q.squaredNorm() - L_ * L_); }
-  void constraintJacobians(ConstVectorRef q, Eigen::MatrixXd& phiQ, Eigen::MatrixXd& J) const override {
-    phiQ = q.transpose();
-    J = phiQ;
-  }
-  void motionResidual(double, ConstVectorRef, ConstVectorRef, ConstVectorRef vdot, ConstVectorRef,
-                      VectorRef r) const override {
-    r = m_ * vdot;
-    r[1] += m_ * g_;
-  }
-  double energy(ConstVectorRef q, ConstVectorRef v) const override { return 0.5 * m_ * v.squaredNorm() + m_ * g_ * q[1]; }
-
-  double m_, L_, g_;
-};
+using test::CartesianPendulum;
 
 // Complete elliptic integral of the first kind by the arithmetic-geometric mean:
 // K(k) = π / (2 AGM(1, √(1 − k²))), quadratically convergent.
