@@ -8,6 +8,7 @@
 #include "mechsim/humanoid/zyz.hpp"
 #include "mechsim/humanoid_plugin/humanoid_component.hpp"
 #include "mechsim/humanoid_plugin/joint_variables.hpp"
+#include "mechsim/humanoid_plugin/parameter_table.hpp"
 #include "mechsim/sdk/guard.hpp"
 
 namespace mechsim::humanoid_plugin {
@@ -36,7 +37,7 @@ humanoid::FrameMotion frameFromTask(const TaskState& t, int i) {
 
 }  // namespace
 
-HumanoidMechanism::HumanoidMechanism() : parameters_(humanoid::HumanoidParameters::defaults()) {
+HumanoidMechanism::HumanoidMechanism() : parameters_(parameterSets().make("default")) {
   MechanismDescription& d = description_;
   d.name = "humanoid";
   for (const char* c : {"pelvis.qw", "pelvis.qx", "pelvis.qy", "pelvis.qz"}) d.positionCoordinates.push_back({c, "1", false});
@@ -57,7 +58,7 @@ HumanoidMechanism::HumanoidMechanism() : parameters_(humanoid::HumanoidParameter
   }
   for (std::size_t j = 14; j < jointNames().size(); ++j) d.taskCoordinates.push_back({jointNames()[j], "rad", true});
   d.branchNames = {"left leg", "right leg"};
-  d.parameterSets = parameterSetNames();
+  d.parameterSets = parameterSets().names();
   rebuild();
 }
 
@@ -76,14 +77,8 @@ Outcome HumanoidMechanism::bodyPoses(const JointState& joints, std::vector<BodyP
 
 Outcome HumanoidMechanism::useParameterSet(const std::string& name) noexcept {
   return sdk::guardOutcome("humanoid useParameterSet", [&] {
-    const auto& names = parameterSetNames();
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == name) {
-        parameters_ = parameterSet(static_cast<int>(i));
-        rebuild();
-        return;
-      }
-    throw core::InvalidInputError("unknown parameter set '" + name + "' (default, thesis)");
+    parameters_ = parameterSets().make(name);
+    rebuild();
   });
 }
 

@@ -7,6 +7,7 @@
 #include "mechsim/rrrur3/inverse_dynamics.hpp"
 #include "mechsim/rrrur3/thesis_trajectory.hpp"
 #include "mechsim/rrrur3/visuals.hpp"
+#include "mechsim/rrrur3_plugin/parameter_table.hpp"
 #include "mechsim/rrrur3_plugin/rrrur3_component.hpp"
 #include "mechsim/sdk/factory.hpp"
 #include "mechsim/sdk/ggl_dae_model.hpp"
@@ -43,7 +44,7 @@ class ClosedLoopDae {
 class Rrrur3Mechanism final : public Mechanism {
  public:
   Rrrur3Mechanism()
-      : parameters_(Parameters::named("default")), model_(std::make_unique<Model>(parameters_)), visuals_(rrrur3::visuals(*model_)) {
+      : parameters_(parameterSets().make("default")), model_(std::make_unique<Model>(parameters_)), visuals_(rrrur3::visuals(*model_)) {
     d_.name = "rrrur3";
     for (int k = 0; k < 18; ++k) {
       const bool actuated = k % 6 == 1 || k % 6 == 2;
@@ -56,13 +57,13 @@ class Rrrur3Mechanism final : public Mechanism {
     for (const char* c : {"fx", "fy", "fz"}) d_.externalLoads.push_back({std::string("fe.") + c, "N", false});
     for (const char* c : {"mx", "my", "mz"}) d_.externalLoads.push_back({std::string("fe.") + c, "N.m", false});
     d_.branchNames = {"chain1", "chain2", "chain3"};
-    d_.parameterSets = Parameters::setNames();
+    d_.parameterSets = parameterSets().names();
   }
 
   const MechanismDescription& description() const noexcept override { return d_; }
 
   Outcome useParameterSet(const std::string& name) noexcept override {
-    return sdk::guardOutcome("useParameterSet", [&] { rebuild(Parameters::named(name)); });
+    return sdk::guardOutcome("useParameterSet", [&] { rebuild(parameterSets().make(name)); });
   }
   Outcome setParameter(const std::string& name, double value) noexcept override {
     return sdk::guardOutcome("setParameter", [&] {

@@ -4,6 +4,7 @@
 
 #include "mechsim/core/error.hpp"
 #include "mechsim/rrrur3/thesis_trajectory.hpp"
+#include "mechsim/rrrur3_plugin/parameter_table.hpp"
 
 namespace mechsim::rrrur3_plugin {
 
@@ -11,14 +12,6 @@ namespace {
 const char* kJointSuffix[rrrur3::kChainJoints] = {"54", "76", "98", "1110", "1211", "1413"};
 const char* kTaskNames[6] = {"x", "y", "z", "alpha", "beta", "gamma"};
 const char* kLoadNames[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
-// The chain-wide model parameters exposed on components (chain-specific overrides stay in the
-// Mechanism contract's setParameter).
-const std::vector<std::string> kModelParameters = {
-    "h21", "beta32", "h43", "h65", "h87", "h109", "h1312", "h1514", "beta1716", "m1", "m2", "m3", "m4",
-    "xG1", "yG1", "zG1", "xG2", "yG2", "zG2", "xG3", "yG3", "zG3", "xG4", "yG4", "zG4", "link_radius",
-    "m5", "xG5", "yG5", "zG5", "g"};
-// The model's on/off options (rrrur3.md §4.2), Booleans declared right after the Float64 parameters.
-const char* kModelOptions[3] = {"thesis_z57", "platform_cog_at_centre", "fe_world_fixed"};
 }  // namespace
 
 std::string jointName(int chain, int joint, const char* prefix) {
@@ -30,31 +23,12 @@ std::string torqueName(int index) {
 }
 
 Rrrur3Component::Rrrur3Component(std::string kind, std::string description)
-    : sdk::ComponentBase(std::move(kind), std::move(description)) {
+    : sdk::ComponentBase(std::move(kind), std::move(description)), parameters_(parameterTable(), parameterSets()) {
   // Start values: the thesis start pose, at rest (a pose every chain reaches on code 0).
   Eigen::Map<Vector6d>(task_.data()) = rrrur3::thesisStartPose();
 }
 
-void Rrrur3Component::declareModelParameters() {
-  asEnumeration(addParameter("parameter_set", &parameterSet_,
-                             "named parameter set: default (rrrur3.md §4.3), thesis (printed z57, G5 at centre)"),
-                itemsNamed(rrrur3::Parameters::setNames()));
-  const rrrur3::Parameters defaults = rrrur3::Parameters::named("default");
-  parameterNames_ = kModelParameters;
-  parameterValues_.resize(parameterNames_.size());  // sized once: variables bind to its elements
-  for (std::size_t k = 0; k < parameterNames_.size(); ++k) {
-    parameterValues_[k] = defaults.get(parameterNames_[k]);
-    parameterRefs_.push_back(addParameter(parameterNames_[k], &parameterValues_[k], rrrur3::Parameters::unit(parameterNames_[k]),
-                                          "rrrur3 model parameter (docs/mechanisms/rrrur3.md §4), all chains; "
-                                          "overrides the chosen set when set"));
-  }
-  for (std::size_t k = 0; k < options_.size(); ++k) {
-    options_[k] = defaults.get(kModelOptions[k]) != 0.0;
-    optionRefs_[k] = addParameter(kModelOptions[k], &options_[k],
-                                  "rrrur3 model option (docs/mechanisms/rrrur3.md §4.2), all chains; "
-                                  "overrides the chosen set when set");
-  }
-}
+void Rrrur3Component::declareModelParameters() { parameters_.declare(*this, "named parameter set (rrrur3.md §4.3)"); }
 
 void Rrrur3Component::declareBranchCodes() {
   for (int i = 0; i < rrrur3::kChains; ++i)
@@ -84,12 +58,7 @@ void Rrrur3Component::declareExternalLoad() {
 }
 
 void Rrrur3Component::buildModel() {
-  // parameter_set is an Enumeration of the set names: setInt64 admits only its items.
-  rrrur3::Parameters p = rrrur3::Parameters::named(rrrur3::Parameters::setNames()[static_cast<std::size_t>(parameterSet_)]);
-  for (std::size_t k = 0; k < parameterNames_.size(); ++k)
-    if (isExplicitlySet(parameterRefs_[k])) p.set(parameterNames_[k], parameterValues_[k]);
-  for (std::size_t k = 0; k < options_.size(); ++k)
-    if (isExplicitlySet(optionRefs_[k])) p.set(kModelOptions[k], options_[k] ? 1.0 : 0.0);
+  const rrrur3::Parameters p = parameters_.resolve(*this);
   for (int i = 0; i < rrrur3::kChains; ++i)
     if (!(codes_[i] >= 0 && codes_[i] <= 7))
       throw core::InvalidInputError("parameter 'chain" + std::to_string(i + 1) + ".code' must be 0..7");

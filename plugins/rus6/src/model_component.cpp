@@ -1,9 +1,7 @@
 #include "model_component.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include "mechsim/core/error.hpp"
+#include "mechsim/rus6_plugin/parameter_table.hpp"
 
 namespace mechsim::rus6_plugin {
 
@@ -15,24 +13,9 @@ const char* const kJoints[6] = {"theta5", "theta7", "theta8", "theta10", "theta1
 }  // namespace
 
 ModelComponent::ModelComponent(std::string kind, std::string description, const std::vector<std::string>& excluded)
-    : ComponentBase(std::move(kind), std::move(description)) {
-  const rus6::Parameters defaults = rus6::parameterSet("default");
-  const std::vector<std::string> all = rus6::parameterNames();
-  auto listed = [](const std::vector<std::string>& list, const std::string& name) {
-    return std::find(list.begin(), list.end(), name) != list.end();
-  };
-  for (const std::string& name : all) {
-    const bool everyLeg = listed(all, "leg1." + name);  // an alias for six per-leg variables: skipped
-    if (!everyLeg && !listed(excluded, name)) names_.push_back(name);
-  }
-  values_.resize(names_.size());
-  asEnumeration(addParameter("parameter_set", &parameterSet_, "named parameter set (rus6.md §4.6)"),
-                itemsNamed(rus6::parameterSetNames()));
-  for (std::size_t k = 0; k < names_.size(); ++k) {
-    values_[k] = rus6::getParameter(defaults, names_[k]);
-    refs_.push_back(addParameter(names_[k], &values_[k], rus6::parameterUnit(names_[k]),
-                                 "rus6 parameter (rus6.md §4); overrides the chosen set when set"));
-  }
+    : ComponentBase(std::move(kind), std::move(description)),
+      parameters_(parameterTable().without(excluded), parameterSets()) {
+  parameters_.declare(*this, "named parameter set (rus6.md §4.6)");
   asEnumeration(addParameter("assembly_mode", &assemblyMode_, "assembly branch of every leg (rus6.md §5)"),
                 {{"A", 0, "cranks outward"}, {"B", 1, "cranks inward"}, {"custom", 2, "leg{i}.sigma per leg"}});
   for (int i = 0; i < rus6::kLegs; ++i) {
@@ -55,10 +38,8 @@ std::vector<std::string> ModelComponent::jointNames(const char* suffix) {
 }
 
 void ModelComponent::onEnterInitialization(double tolerance, double, double) {
-  // parameter_set and assembly_mode are Enumerations: setInt64 admits only their items.
-  rus6::Parameters p = rus6::parameterSet(rus6::parameterSetNames()[static_cast<std::size_t>(parameterSet_)]);
-  for (std::size_t k = 0; k < names_.size(); ++k)
-    if (isExplicitlySet(refs_[k])) rus6::setParameter(p, names_[k], values_[k]);
+  const rus6::Parameters p = parameters_.resolve(*this);
+  // assembly_mode is an Enumeration: setInt64 admits only its items.
   if (assemblyMode_ == 0 || assemblyMode_ == 1) {
     branch_ = rus6::assemblyBranch(assemblyMode_ == 0 ? rus6::AssemblyMode::A : rus6::AssemblyMode::B);
   } else {

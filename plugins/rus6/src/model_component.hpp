@@ -4,8 +4,8 @@
 // leg{i}.<name>), the assembly branch (`assembly_mode` 0 = A, 1 = B, 2 = custom with leg{i}.sigma),
 // and the validated Model built from them on enterInitialization.
 //
-// A model parameter the user set (setReal) overrides the chosen set, even with the `default` set's
-// value (its start value); one never set takes the chosen set's value.
+// The model parameters are rus6_plugin::parameterTable() (sdk::ModelParameters: one the user set
+// overrides the chosen set whatever its value; one never set takes the set's).
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -14,6 +14,7 @@
 
 #include "mechsim/rus6/inverse_kinematics.hpp"
 #include "mechsim/sdk/component_base.hpp"
+#include "mechsim/sdk/model_parameters.hpp"
 
 namespace mechsim::rus6_plugin {
 
@@ -32,11 +33,9 @@ class ModelComponent : public sdk::ComponentBase {
   double tolerance() const noexcept { return tolerance_; }
 
  private:
-  std::int64_t parameterSet_ = 0, assemblyMode_ = 0;
+  sdk::ModelParameters<rus6::Parameters> parameters_;
+  std::int64_t assemblyMode_ = 0;
   std::array<std::int64_t, rus6::kLegs> sigma_{};
-  std::vector<std::string> names_;
-  std::vector<double> values_;
-  std::vector<ValueRef> refs_;  // of values_
   std::unique_ptr<rus6::Model> model_;
   rus6::Branch branch_{};
   double tolerance_ = 0;

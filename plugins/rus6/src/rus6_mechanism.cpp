@@ -12,6 +12,8 @@
 #include "mechsim/rus6/thesis_trajectory.hpp"
 #include "mechsim/rus6/visuals.hpp"
 #include "mechsim/rus6_plugin/components.hpp"
+#include "mechsim/rus6_plugin/parameter_table.hpp"
+#include "mechsim/sdk/ggl_dae_model.hpp"
 #include "mechsim/sdk/guard.hpp"
 
 namespace mechsim::rus6_plugin {
@@ -39,7 +41,7 @@ MechanismDescription makeDescription() {
   for (const char* c : {"x", "y", "z"}) d.taskCoordinates.push_back({std::string("platform.") + c, "m", false});
   for (const char* c : {"psi", "theta", "phi"}) d.taskCoordinates.push_back({std::string("platform.") + c, "rad", false});
   d.externalLoads = {{"tool.f_t", "N", false}, {"tool.m_t", "N.m", false}};
-  d.parameterSets = rus6::parameterSetNames();
+  d.parameterSets = parameterSets().names();
   return d;
 }
 
@@ -56,78 +58,54 @@ rus6::Vector6d taskPart(const Eigen::VectorXd& x, const char* what) {
   return x;
 }
 
-// The DaeModel view of the forward-dynamics system. y holds the GGL multipliers μ scaled by
-// kDriftScale: μ is a velocity correction whose rounding noise in IDA's Newton iteration is ~eps/h²
-// at small steps, so an integrator that gives every component the same absolute tolerance (as the
-// conformance kit does) could not converge it unscaled.
-class Dae final : public DaeModel {
+// Holds the system so that it is built before the GglDaeModel base that refers to it.
+struct SystemHolder {
+  rus6::ForwardDynamicsSystem system;
+};
+
+// The DaeModel view of the forward-dynamics system (y: 85 components), with μ scaled by 1e-4 in y
+// (GglDaeOptions::driftMultiplierScale says why). The joint state of the Mechanism contract has
+// all 36 joint angles; the system's q has the 18 crank and rod angles and the platform's pose, so
+// the state goes through the IK of the platform motion the joints imply.
+class Dae final : private SystemHolder, public sdk::GglDaeModel {
  public:
-  explicit Dae(const Model& model) : system_(model, rus6::toolLoadOf(model.parameters())), dae_(system_) {}
-  int size() const noexcept override { return dae_.size(); }
-  int inputSize() const noexcept override { return rus6::kLegs; }
-  Eigen::VectorXd differentialIds() const override { return dae_.differentialIds(); }
-  Outcome residual(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp, const Eigen::VectorXd& u,
-                   Eigen::VectorXd& r) const noexcept override {
-    return sdk::guardOutcome("rus6 DAE residual", [&] {
-      check(y, yp, u);
-      r.resize(size());
-      unscaled_ = y;
-      unscaled_.segment(kDrift, kC) /= kDriftScale;
-      dae_.residual(t, unscaled_, yp, u, r);
-    });
-  }
-  Outcome consistentInitialValues(const JointState& joints, const Eigen::VectorXd& u, Eigen::VectorXd& y,
-                                  Eigen::VectorXd& yp) const noexcept override {
-    return sdk::guardOutcome("rus6 consistent initial values", [&] {
-      const Model& model = system_.model();
-      IkSolution ik;
-      rus6::inverseKinematics(model, rus6::platformFromJoints(model, joints.q, joints.v, {}),
-                              rus6::branchOfJoints(model, joints.q), joints.v.size() ? IkLevel::velocity : IkLevel::position, ik);
-      Eigen::VectorXd q, v, vdot;
-      rus6::ForwardDynamicsSystem::pack(ik, q, v, vdot);
-      if (u.size() != rus6::kLegs) throw core::InvalidInputError("rus6 DAE: u must hold the 6 torques");
-      dae_.consistentValues(0.0, q, v, u, y, yp);
-      y.segment(kDrift, kC) *= kDriftScale;
-    });
-  }
-  Outcome jointState(const Eigen::VectorXd& y, const Eigen::VectorXd& yp, JointState& joints) const noexcept override {
-    return sdk::guardOutcome("rus6 joint state", [&] {
-      check(y, yp, Eigen::VectorXd::Zero(rus6::kLegs));
-      const int nq = rus6::ForwardDynamicsSystem::kPositions, nv = rus6::ForwardDynamicsSystem::kVelocities;
-      IkSolution s;
-      system_.unpack(y.head(nq), y.segment(nq, nv), yp.segment(nq, nv), s);
-      joints.q = rus6::jointVector(s, 0);
-      joints.v = rus6::jointVector(s, 1);
-      joints.a = rus6::jointVector(s, 2);
-    });
-  }
-  double constraintResidual(const Eigen::VectorXd& y) const noexcept override {
-    return y.size() == size() ? dae_.constraintResidual(y) : NAN;
-  }
-  double energy(const Eigen::VectorXd& y) const noexcept override { return y.size() == size() ? dae_.energy(y) : NAN; }
+  explicit Dae(const Model& model)
+      : SystemHolder{rus6::ForwardDynamicsSystem(model, rus6::toolLoadOf(model.parameters()))},
+        GglDaeModel(system, options()) {}
 
  private:
-  void check(const Eigen::VectorXd& y, const Eigen::VectorXd& yp, const Eigen::VectorXd& u) const {
-    if (y.size() != size() || yp.size() != size() || u.size() != rus6::kLegs)
-      throw core::InvalidInputError("rus6 DAE: y and y' need 85 entries and u 6");
+  static sdk::GglDaeOptions options() {
+    sdk::GglDaeOptions o;
+    o.driftMultiplierScale = 1e-4;
+    return o;
   }
-  static constexpr int kC = rus6::ForwardDynamicsSystem::kConstraints;
-  static constexpr int kDrift = rus6::ForwardDynamicsSystem::kPositions + rus6::ForwardDynamicsSystem::kVelocities + kC;
-  static constexpr double kDriftScale = 1e-4;
-  rus6::ForwardDynamicsSystem system_;
-  core::GglDae dae_;
-  mutable Eigen::VectorXd unscaled_;
+  void systemState(const JointState& joints, Eigen::VectorXd& q, Eigen::VectorXd& v) const override {
+    const Model& model = system.model();
+    IkSolution ik;
+    rus6::inverseKinematics(model, rus6::platformFromJoints(model, joints.q, joints.v, {}),
+                            rus6::branchOfJoints(model, joints.q), joints.v.size() ? IkLevel::velocity : IkLevel::position, ik);
+    Eigen::VectorXd vdot;
+    rus6::ForwardDynamicsSystem::pack(ik, q, v, vdot);
+  }
+  void jointStateOf(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& vdot,
+                    JointState& joints) const override {
+    IkSolution s;
+    system.unpack(q, v, vdot, s);
+    joints.q = rus6::jointVector(s, 0);
+    joints.v = rus6::jointVector(s, 1);
+    joints.a = rus6::jointVector(s, 2);
+  }
 };
 
 class Rus6Mechanism final : public Mechanism {
  public:
-  Rus6Mechanism() : description_(makeDescription()), parameters_(rus6::parameterSet("default")) { rebuild(); }
+  Rus6Mechanism() : description_(makeDescription()), parameters_(parameterSets().make("default")) { rebuild(); }
 
   const MechanismDescription& description() const noexcept override { return description_; }
 
   Outcome useParameterSet(const std::string& name) noexcept override {
     return sdk::guardOutcome("rus6 useParameterSet", [&] {
-      parameters_ = rus6::parameterSet(name);
+      parameters_ = parameterSets().make(name);
       rebuild();
     });
   }

@@ -1,1 +1,3 @@
-mechsim_add_gtest(NAME sdk_unit_tests SOURCES component_base_test.cpp factory_test.cpp ggl_dae_model_test.cpp LINK mechsim::plugin_sdk)
+mechsim_add_gtest(NAME sdk_unit_tests SOURCES component_base_test.cpp factory_test.cpp ggl_dae_model_test.cpp model_parameters_test.cpp LINK mechsim::plugin_sdk)
+mechsim_add_gtest(NAME mechanism_parameter_tables_tests SOURCES mechanism_parameter_tables_test.cpp
+  LINK mechsim_rus6_components mechsim_rrrur3_components mechsim_humanoid_components)

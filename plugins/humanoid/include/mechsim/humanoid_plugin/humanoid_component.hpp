@@ -10,12 +10,9 @@
 
 #include "mechsim/humanoid/leg_ik.hpp"
 #include "mechsim/sdk/component_base.hpp"
+#include "mechsim/sdk/model_parameters.hpp"
 
 namespace mechsim::humanoid_plugin {
-
-// The parameter sets of humanoid.md §6.5, in the order of MechanismDescription::parameterSets.
-const std::vector<std::string>& parameterSetNames();
-humanoid::HumanoidParameters parameterSet(int index);
 
 // A frame's variables: pose [qw, qx, qy, qz, x, y, z] (scalar-first quaternion, point position),
 // twist [ωx, ωy, ωz, vx, vy, vz] and its rate (world frame).
@@ -43,11 +40,11 @@ void fromMotion(const humanoid::FrameMotion& motion, FrameVariables& frame);
 
 class HumanoidComponent : public sdk::ComponentBase {
  protected:
-  using ComponentBase::ComponentBase;
+  HumanoidComponent(std::string kind, std::string description);
 
-  // Declares `parameter_set` (an Enumeration of parameterSetNames()) and the model keys; call it first.
+  // Declares `parameter_set` and the model keys of humanoid_plugin::parameterTable(); call it first.
   void declareModelParameters();
-  // The selected set with every key applied whose value differs from the set's own value. Throws
+  // The chosen set with every key the user set written over it, whatever its value. Throws
   // InvalidInputError naming the key.
   humanoid::HumanoidParameters modelParameters() const;
 
@@ -64,14 +61,7 @@ class HumanoidComponent : public sdk::ComponentBase {
                               const std::string& normalDescription, const std::vector<ValueRef>& dependsOn);
 
  private:
-  struct ModelKey {
-    std::string name;
-    double value;        // a Float64 key
-    std::int64_t item;   // an Enumeration key (ik.foot_point, id.mode, id.tdot)
-    ValueRef ref = 0;    // of value or item
-  };
-  std::int64_t parameterSet_ = 0;
-  std::vector<ModelKey> keys_;  // sized once in declareModelParameters: variables bind to its elements
+  sdk::ModelParameters<humanoid::HumanoidParameters> parameters_;
 };
 
 }  // namespace mechsim::humanoid_plugin

@@ -6,8 +6,8 @@
 // codes `chain1.code` … `chain3.code`, and the task-space input ports `pose`, `velocity`,
 // `acceleration` (x, y, z in m; α, β, γ = φ, θ, ψ Z-Y-Z in rad, as trajectory.quintic).
 //
-// A parameter or option the user set overrides the chosen set, even with the `default` set's value
-// (its start value); one never set takes the chosen set's value.
+// The parameters are rrrur3_plugin::parameterTable() (sdk::ModelParameters: one the user set
+// overrides the chosen set whatever its value; one never set takes the set's).
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -17,6 +17,7 @@
 #include "mechsim/rrrur3/inverse_kinematics.hpp"
 #include "mechsim/rrrur3/model.hpp"
 #include "mechsim/sdk/component_base.hpp"
+#include "mechsim/sdk/model_parameters.hpp"
 
 namespace mechsim::rrrur3_plugin {
 
@@ -47,12 +48,7 @@ class Rrrur3Component : public sdk::ComponentBase {
   std::vector<ValueRef> taskInputRefs_;
 
  private:
-  std::int64_t parameterSet_ = 0;
-  std::vector<std::string> parameterNames_;
-  std::vector<double> parameterValues_;
-  std::vector<ValueRef> parameterRefs_;  // of parameterValues_
-  std::array<bool, 3> options_{};
-  std::array<ValueRef, 3> optionRefs_{};
+  sdk::ModelParameters<rrrur3::Parameters> parameters_;
   std::array<std::int64_t, rrrur3::kChains> codes_{};
   std::array<double, 18> task_{};  // pose, velocity, acceleration
   std::array<double, 6> fe_{};

@@ -21,6 +21,8 @@
 namespace mechsim::sdk {
 
 struct SolverStatistics;
+template <class P>
+class ModelParameters;
 
 class ComponentBase : public Component {
  public:
@@ -119,6 +121,10 @@ class ComponentBase : public Component {
   const std::string& kind() const noexcept { return info_.kind; }
 
  private:
+  // Declares a mechanism's model parameters on the component and reads which ones the user set.
+  template <class P>
+  friend class ModelParameters;
+
   using Storage = std::variant<double*, std::int64_t*, bool*, std::string*>;
   struct Binding {
     Storage storage;
