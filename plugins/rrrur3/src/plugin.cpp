@@ -2,8 +2,8 @@
 #include "mechsim/plugin.hpp"
 #include "mechsim/rrrur3_plugin/ik_component.hpp"
 #include "mechsim/rrrur3_plugin/inverse_dynamics_component.hpp"
-#include "mechsim/rrrur3_plugin/mechanism.hpp"
 #include "mechsim/rrrur3_plugin/plant_component.hpp"
+#include "mechsim/rrrur3_plugin/rrrur3_mechanism.hpp"
 #include "mechsim/sdk/export.hpp"
 #include "mechsim/sdk/factory.hpp"
 
@@ -22,7 +22,7 @@ const ComponentKind kKinds[] = {
 const PluginDescriptor* rrrur3Plugin() noexcept {
   static const PluginDescriptor descriptor{kAbiMajor, kAbiMinor, "rrrur3", "2.0.0", kKinds,
                                            static_cast<std::uint32_t>(sizeof(kKinds) / sizeof(kKinds[0])),
-                                           &createMechanism};
+                                           &sdk::createMechanism<Rrrur3Mechanism>};
   return &descriptor;
 }
 

@@ -1,7 +1,10 @@
 // The rus6 plugin: the 6-RUS parallel robot of the RUS thesis (docs/mechanisms/rus6.md), three
 // component kinds and the mechanism.
 #include "mechsim/plugin.hpp"
-#include "mechsim/rus6_plugin/components.hpp"
+#include "mechsim/rus6_plugin/ik_component.hpp"
+#include "mechsim/rus6_plugin/inverse_dynamics_component.hpp"
+#include "mechsim/rus6_plugin/plant_component.hpp"
+#include "mechsim/rus6_plugin/rus6_mechanism.hpp"
 #include "mechsim/sdk/export.hpp"
 #include "mechsim/sdk/factory.hpp"
 
@@ -10,12 +13,9 @@ namespace mechsim::rus6_plugin {
 namespace {
 
 const ComponentKind kKinds[] = {
-    {"rus6.ik", "6-RUS inverse kinematics: platform pose/velocity/acceleration -> all 36 joints",
-     &sdk::createComponentWith<makeIkComponent>},
-    {"rus6.inverse_dynamics", "6-RUS inverse dynamics: platform motion + tool loads -> 6 actuator torques",
-     &sdk::createComponentWith<makeInverseDynamicsComponent>},
-    {"rus6.plant", "6-RUS forward dynamics (GGL DAE, SUNDIALS IDA): torques -> platform and joint motion",
-     &sdk::createComponentWith<makePlantComponent>},
+    sdk::componentKind<IkComponent>(),
+    sdk::componentKind<InverseDynamicsComponent>(),
+    sdk::componentKind<PlantComponent>(),
 };
 
 }  // namespace
@@ -23,7 +23,7 @@ const ComponentKind kKinds[] = {
 const PluginDescriptor* rus6Plugin() noexcept {
   static const PluginDescriptor descriptor{kAbiMajor, kAbiMinor, "rus6", "2.0.0", kKinds,
                                            static_cast<std::uint32_t>(sizeof(kKinds) / sizeof(kKinds[0])),
-                                           &sdk::createMechanismWith<makeMechanism>};
+                                           &sdk::createMechanism<Rus6Mechanism>};
   return &descriptor;
 }
 

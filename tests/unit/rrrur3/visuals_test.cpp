@@ -10,7 +10,7 @@
 #include "mechsim/core/visual_shapes.hpp"
 #include "mechsim/test/poses_at_samples.hpp"
 #include "mechsim/rrrur3/parameters.hpp"
-#include "mechsim/rrrur3_plugin/mechanism.hpp"
+#include "mechsim/rrrur3_plugin/rrrur3_mechanism.hpp"
 
 namespace {
 
@@ -24,7 +24,7 @@ constexpr double kTolerance = 1e-9;
 constexpr int kBodiesPerChain = 5;  // link1, link2, link3, cross, link4
 
 TEST(Rrrur3Visuals, PosesFollowTheKinematicsAndTheLoopsClose) {
-  std::unique_ptr<Mechanism> m(rrrur3_plugin::createMechanism());
+  std::unique_ptr<Mechanism> m = std::make_unique<rrrur3_plugin::Rrrur3Mechanism>();
   const rrrur3::Parameters p = rrrur3::Parameters::named("default");
   const VisualDescription& v = m->visuals();
   ASSERT_EQ(v.bodies.size(), 2u + 3 * kBodiesPerChain);
@@ -57,7 +57,7 @@ TEST(Rrrur3Visuals, PosesFollowTheKinematicsAndTheLoopsClose) {
 }
 
 TEST(Rrrur3Visuals, RefusesJointsThatDoNotCloseAndFollowsTheParameters) {
-  std::unique_ptr<Mechanism> m(rrrur3_plugin::createMechanism());
+  std::unique_ptr<Mechanism> m = std::make_unique<rrrur3_plugin::Rrrur3Mechanism>();
   JointState j;
   ASSERT_TRUE(m->inverseKinematics(m->samples()[1], {}, j));
   j.q[13] += 1e-3;  // chain 3's second joint turned off the loop

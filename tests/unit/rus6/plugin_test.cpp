@@ -10,7 +10,10 @@
 
 #include "mechsim/rus6/parameters.hpp"
 #include "mechsim/value.hpp"
-#include "mechsim/rus6_plugin/components.hpp"
+#include "mechsim/rus6_plugin/ik_component.hpp"
+#include "mechsim/rus6_plugin/inverse_dynamics_component.hpp"
+#include "mechsim/rus6_plugin/plant_component.hpp"
+#include "mechsim/rus6_plugin/rus6_mechanism.hpp"
 #include "rus6_test_helpers.hpp"
 
 namespace {
@@ -60,7 +63,7 @@ Eigen::VectorXd getPort(Component& c, const std::string& name, Status expected =
 }
 
 TEST(Rus6Plugin, IkComponentReportsTheTrajectoryJointsAndNamesUnreachableLegs) {
-  auto ik = rus6_plugin::makeIkComponent();
+  auto ik = std::make_unique<rus6_plugin::IkComponent>();
   ASSERT_EQ(ik->enterInitialization(0, 0, 10), Status::ok) << ik->lastMessage();
   const auto point = rus6::thesisTrajectory().at(4.5);
   setPort(*ik, "pose", point.position);
@@ -82,7 +85,7 @@ TEST(Rus6Plugin, IkComponentReportsTheTrajectoryJointsAndNamesUnreachableLegs) {
 }
 
 TEST(Rus6Plugin, PlantRefusesTheThesisSet) {
-  auto plant = rus6_plugin::makePlantComponent();
+  auto plant = std::make_unique<rus6_plugin::PlantComponent>();
   set(*plant, "parameter_set", 1);
   EXPECT_EQ(plant->enterInitialization(0, 0, 1), Status::error);
   EXPECT_NE(plant->lastMessage().find("rus6 forward dynamics refused for parameter set 'thesis': platform inertia "
@@ -107,14 +110,14 @@ void setDifferingParametersToDefault(Component& c) {
 TEST(Rus6Plugin, ParameterGivenExplicitlyOverridesTheSetEvenAtItsStartValue) {
   // The plant refuses the thesis set for its platform inertia (PlantRefusesTheThesisSet); with the
   // default set's values given explicitly it is the default model and is accepted.
-  auto plant = rus6_plugin::makePlantComponent();
+  auto plant = std::make_unique<rus6_plugin::PlantComponent>();
   set(*plant, "parameter_set", 1);
   setDifferingParametersToDefault(*plant);
   EXPECT_EQ(plant->enterInitialization(0, 0, 1), Status::ok) << plant->lastMessage();
   // Inverse dynamics: thesis set + those values gives the default set's torques bit for bit (the
   // same parameters, the same computation); the thesis set alone differs, so the check can fail.
-  auto defaults = rus6_plugin::makeInverseDynamicsComponent(), overridden = rus6_plugin::makeInverseDynamicsComponent(),
-       thesis = rus6_plugin::makeInverseDynamicsComponent();
+  auto defaults = std::make_unique<rus6_plugin::InverseDynamicsComponent>(), overridden = std::make_unique<rus6_plugin::InverseDynamicsComponent>(),
+       thesis = std::make_unique<rus6_plugin::InverseDynamicsComponent>();
   for (Component* c : {overridden.get(), thesis.get()}) set(*c, "parameter_set", 1);
   setDifferingParametersToDefault(*overridden);
   const auto point = rus6::thesisTrajectory().at(3.0);  // accelerating: the inertias matter
@@ -136,7 +139,7 @@ TEST(Rus6Plugin, ParameterGivenExplicitlyOverridesTheSetEvenAtItsStartValue) {
 // with flips returns a warning naming exactly the legs that flipped (rus6.md §7.7), the work of the step is
 // kept, and steps without a flip are ok.
 TEST(Rus6Plugin, PlantWarnsNamingTheLegWhoseBranchChanges) {
-  auto plant = rus6_plugin::makePlantComponent();
+  auto plant = std::make_unique<rus6_plugin::PlantComponent>();
   set(*plant, "g", 0);
   set(*plant, "start.v.z", 1.0);
   set(*plant, "start.v.x", 0.3);
@@ -178,7 +181,7 @@ TEST(Rus6Plugin, PlantWarnsNamingTheLegWhoseBranchChanges) {
 }
 
 TEST(Rus6Plugin, InverseDynamicsFormulationsAgreeAndThesisAxisNeedsTheThesisSystem) {
-  auto production = rus6_plugin::makeInverseDynamicsComponent(), thesis = rus6_plugin::makeInverseDynamicsComponent();
+  auto production = std::make_unique<rus6_plugin::InverseDynamicsComponent>(), thesis = std::make_unique<rus6_plugin::InverseDynamicsComponent>();
   set(*thesis, "formulation", 1);
   const auto point = rus6::thesisTrajectory().at(6.0);
   for (Component* c : {production.get(), thesis.get()}) {
@@ -191,14 +194,14 @@ TEST(Rus6Plugin, InverseDynamicsFormulationsAgreeAndThesisAxisNeedsTheThesisSyst
   }
   const Eigen::VectorXd a = getPort(*production, "tau"), b = getPort(*thesis, "tau");
   EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-9 * b.cwiseAbs().maxCoeff());  // rus6.md §6.3 step 7
-  auto wrong = rus6_plugin::makeInverseDynamicsComponent();
+  auto wrong = std::make_unique<rus6_plugin::InverseDynamicsComponent>();
   set(*wrong, "u_moment_axis", 1);
   EXPECT_EQ(wrong->enterInitialization(0, 0, 1), Status::error);
 }
 
 // Plant holding the static torques at home: run, save, continue; restore, re-run: bit-identical.
 TEST(Rus6Plugin, PlantSaveRestoreRerunIsBitIdentical) {
-  auto plant = rus6_plugin::makePlantComponent();
+  auto plant = std::make_unique<rus6_plugin::PlantComponent>();
   ASSERT_EQ(plant->enterInitialization(1e-8, 0, 1), Status::ok) << plant->lastMessage();
   const rus6::Model model = makeModel();
   rus6::DynamicsResult statics;
@@ -229,7 +232,7 @@ TEST(Rus6Plugin, PlantSaveRestoreRerunIsBitIdentical) {
 }
 
 TEST(Rus6Plugin, MechanismContract) {
-  auto mechanism = rus6_plugin::makeMechanism();
+  auto mechanism = std::make_unique<rus6_plugin::Rus6Mechanism>();
   const MechanismDescription& d = mechanism->description();
   EXPECT_EQ(d.positionCoordinates.size(), 36u);
   EXPECT_EQ(d.efforts.size(), 6u);

@@ -10,7 +10,7 @@
 #include "mechsim/core/visual_shapes.hpp"
 #include "mechsim/test/poses_at_samples.hpp"
 #include "mechsim/rus6/parameters.hpp"
-#include "mechsim/rus6_plugin/components.hpp"
+#include "mechsim/rus6_plugin/rus6_mechanism.hpp"
 
 namespace {
 
@@ -23,7 +23,7 @@ using core::rotationOf;
 constexpr double kTolerance = 1e-9;
 
 TEST(Rus6Visuals, PosesFollowTheKinematicsAndTheLoopsClose) {
-  auto m = rus6_plugin::makeMechanism();
+  auto m = std::make_unique<rus6_plugin::Rus6Mechanism>();
   const rus6::Parameters p = rus6::parameterSet("default");
   const VisualDescription& v = m->visuals();
   ASSERT_EQ(v.bodies.size(), 14u);
@@ -56,7 +56,7 @@ TEST(Rus6Visuals, PosesFollowTheKinematicsAndTheLoopsClose) {
 }
 
 TEST(Rus6Visuals, RefusesJointsThatDoNotCloseAndFollowsTheParameters) {
-  auto m = rus6_plugin::makeMechanism();
+  auto m = std::make_unique<rus6_plugin::Rus6Mechanism>();
   JointState j;
   ASSERT_TRUE(m->inverseKinematics(m->samples()[1], {}, j));
   j.q[6] += 1e-3;  // leg 2's crank turned off the loop: its rod end moves ~1e-4 m

@@ -1,9 +1,9 @@
 // The SDK's descriptor factories: a component or mechanism whose construction throws becomes nullptr
-// (the contract's factories are noexcept), one that constructs is returned, through both the
-// class factories and the make-function factories.
+// (the contract's factories are noexcept), one that constructs is returned.
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <new>
 #include <stdexcept>
 
 #include "mechsim/sdk/component_base.hpp"
@@ -24,20 +24,14 @@ struct Throwing final : ComponentBase {
   void step(double, double) override {}
 };
 
-std::unique_ptr<Component> makeFine() { return std::make_unique<Fine>(); }
-std::unique_ptr<Component> makeThrowing() { return std::make_unique<Throwing>(); }
-std::unique_ptr<Mechanism> makeNoMechanism() { throw std::bad_alloc(); }
 
 TEST(SdkFactory, ThrowingConstructionBecomesNullptr) {
   const std::unique_ptr<Component> fine(createComponent<Fine>());
   ASSERT_NE(fine, nullptr);
   EXPECT_EQ(fine->info().kind, "test.fine");
   EXPECT_EQ(createComponent<Throwing>(), nullptr);
-  const std::unique_ptr<Component> made(createComponentWith<makeFine>());
-  ASSERT_NE(made, nullptr);
-  EXPECT_EQ(made->info().kind, "test.fine");
-  EXPECT_EQ(createComponentWith<makeThrowing>(), nullptr);
-  EXPECT_EQ(createMechanismWith<makeNoMechanism>(), nullptr);
+  // createMechanism<T> is the same guarded construction.
+  EXPECT_EQ(createOrNull<Mechanism>([]() -> Mechanism* { throw std::bad_alloc(); }), nullptr);
   constexpr ComponentKind kind = componentKind<Fine>();
   EXPECT_STREQ(kind.name, "test.fine");
 }

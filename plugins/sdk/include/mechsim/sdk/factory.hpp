@@ -27,18 +27,6 @@ Mechanism* createMechanism() noexcept {
   return createOrNull<Mechanism>([] { return new T(); });
 }
 
-// The same for a plugin that keeps its component classes out of its headers and offers a function
-// that makes one (e.g. std::unique_ptr<Component> makePlantComponent()).
-template <std::unique_ptr<Component> (*make)()>
-Component* createComponentWith() noexcept {
-  return createOrNull<Component>([] { return make().release(); });
-}
-
-template <std::unique_ptr<Mechanism> (*make)()>
-Mechanism* createMechanismWith() noexcept {
-  return createOrNull<Mechanism>([] { return make().release(); });
-}
-
 // The descriptor entry of a component class that declares `kKind` and `kDescription`.
 template <class T>
 constexpr ComponentKind componentKind() noexcept {

@@ -1,5 +1,5 @@
 #pragma once
-// ModelComponent: what every rus6 component shares — the `parameter_set` index (host/README.md
+// Rus6Component: what every rus6 component shares — the `parameter_set` index (host/README.md
 // convention: 0 = default, 1 = thesis), every model parameter by its rus6 name (per-leg values as
 // leg{i}.<name>), the assembly branch (`assembly_mode` 0 = A, 1 = B, 2 = custom with leg{i}.sigma),
 // and the validated Model built from them on enterInitialization.
@@ -13,15 +13,16 @@
 #include <vector>
 
 #include "mechsim/rus6/inverse_kinematics.hpp"
+#include "mechsim/rus6/joint_space.hpp"
 #include "mechsim/sdk/component_base.hpp"
 #include "mechsim/sdk/model_parameters.hpp"
 
 namespace mechsim::rus6_plugin {
 
-class ModelComponent : public sdk::ComponentBase {
+class Rus6Component : public sdk::ComponentBase {
  protected:
   // `excluded`: model parameters this kind takes as inputs instead (e.g. the tool loads).
-  ModelComponent(std::string kind, std::string description, const std::vector<std::string>& excluded = {});
+  Rus6Component(std::string kind, std::string description, const std::vector<std::string>& excluded = {});
 
   void onEnterInitialization(double tolerance, double startTime, double stopTime) override;
 

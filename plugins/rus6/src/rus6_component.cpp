@@ -1,4 +1,4 @@
-#include "model_component.hpp"
+#include "mechsim/rus6_plugin/rus6_component.hpp"
 
 #include "mechsim/core/error.hpp"
 #include "mechsim/rus6_plugin/parameter_table.hpp"
@@ -12,7 +12,7 @@ const char* const kJoints[6] = {"theta5", "theta7", "theta8", "theta10", "theta1
 
 }  // namespace
 
-ModelComponent::ModelComponent(std::string kind, std::string description, const std::vector<std::string>& excluded)
+Rus6Component::Rus6Component(std::string kind, std::string description, const std::vector<std::string>& excluded)
     : ComponentBase(std::move(kind), std::move(description)),
       parameters_(parameterTable().without(excluded), parameterSets()) {
   parameters_.declare(*this, "named parameter set (rus6.md §4.6)");
@@ -24,20 +24,20 @@ ModelComponent::ModelComponent(std::string kind, std::string description, const 
   }
 }
 
-std::vector<std::string> ModelComponent::taskNames(const char* suffix) {
+std::vector<std::string> Rus6Component::taskNames(const char* suffix) {
   std::vector<std::string> names;
   for (const char* c : kTask) names.push_back(std::string("platform.") + c + suffix);
   return names;
 }
 
-std::vector<std::string> ModelComponent::jointNames(const char* suffix) {
+std::vector<std::string> Rus6Component::jointNames(const char* suffix) {
   std::vector<std::string> names;
   for (int i = 1; i <= rus6::kLegs; ++i)
     for (const char* j : kJoints) names.push_back("leg" + std::to_string(i) + "." + j + suffix);
   return names;
 }
 
-void ModelComponent::onEnterInitialization(double tolerance, double, double) {
+void Rus6Component::onEnterInitialization(double tolerance, double, double) {
   const rus6::Parameters p = parameters_.resolve(*this);
   // assembly_mode is an Enumeration: setInt64 admits only its items.
   if (assemblyMode_ == 0 || assemblyMode_ == 1) {
