@@ -24,16 +24,7 @@ InverseDynamicsComponent::InverseDynamicsComponent()
                  {"thesis", 1, "the thesis's 78x78 Newton-Euler system (rus6.md §6.2)"}});
   asEnumeration(addParameter("u_moment_axis", &uAxis_, "U-joint moment axis"),
                 {{"correct", 0, "y7"}, {"thesis", 1, "y8 (formulation thesis only)"}});
-  const char* units[3][2] = {{"m", "rad"}, {"m/s", "rad/s"}, {"m/s2", "rad/s2"}};
-  const char* suffix[3] = {"", "_dot", "_ddot"};
-  const char* ports[3] = {"pose", "velocity", "acceleration"};
-  for (int level = 0; level < 3; ++level) {
-    std::vector<ValueRef> port;
-    const auto names = taskNames(suffix[level]);
-    for (int c = 0; c < 6; ++c)
-      port.push_back(addInput(names[c], &task_[level][c], units[level][c / 3], "platform task coordinate (Z-Y-Z angles)"));
-    addPort(ports[level], Causality::input, port);
-  }
+  for (int level = 0; level < 3; ++level) declareTaskInput(level, task_[level]);
   addInput("tool.f_t", &load_.force, "N", "tool force along world -z at R_p + Qp l_t (rus6.md §4.3)");
   addInput("tool.m_t", &load_.moment, "N.m", "tool moment along world -z (rus6.md §4.3)");
   const std::vector<ValueRef> inputs = allInputs();

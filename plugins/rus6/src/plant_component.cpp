@@ -23,17 +23,14 @@ PlantComponent::PlantComponent() : Rus6Component(kKind, kDescription) {
     tau.push_back(addInput("leg" + std::to_string(i + 1) + ".tau", &tau_[i], "N.m", "actuator torque t^i, held over the step"));
   addPort("tau", Causality::input, tau);
 
-  const char* units[3][2] = {{"m", "rad"}, {"m/s", "rad/s"}, {"m/s2", "rad/s2"}};
-  const char* suffix[3] = {"", "_dot", "_ddot"};
-  const char* ports[3] = {"pose", "velocity", "acceleration"};
   std::vector<ValueRef> tasks[3];
   for (int level = 0; level < 3; ++level) {
-    std::vector<ValueRef>& port = tasks[level];
-    const auto names = taskNames(suffix[level]);
+    const Level& l = kLevels[level];
+    const auto names = taskNames(l.suffix);
     for (int c = 0; c < 6; ++c)
-      port.push_back(addOutput(names[c], &task_[level][c], units[level][c / 3],
-                               "platform task coordinate (Z-Y-Z; phi := 0 at sin(theta) < 1e-9)", sdk::stateOnly));
-    addPort(ports[level], Causality::output, port);
+      tasks[level].push_back(addOutput(names[c], &task_[level][c], c < 3 ? l.length : l.angle,
+                                       "platform task coordinate (Z-Y-Z; phi := 0 at sin(theta) < 1e-9)", sdk::stateOnly));
+    addPort(l.taskPort, Causality::output, tasks[level]);
   }
   std::vector<ValueRef> quaternion, omega;
   for (int c = 0; c < 4; ++c)
@@ -51,10 +48,10 @@ PlantComponent::PlantComponent() : Rus6Component(kKind, kDescription) {
   const char* jointPorts[2] = {"joints", "joint_rates"};
   for (int level = 0; level < 2; ++level) {
     std::vector<ValueRef> port;
-    const auto names = jointNames(suffix[level]);
+    const auto names = jointNames(kLevels[level].suffix);
     for (int k = 0; k < rus6::kJointCoordinates; ++k)
-      port.push_back(
-          addOutput(names[k], &joints_[level][k], units[level][1], "joint coordinate (rus6.md §2)", sdk::stateOnly));
+      port.push_back(addOutput(names[k], &joints_[level][k], kLevels[level].angle, "joint coordinate (rus6.md §2)",
+                               sdk::stateOnly));
     addPort(jointPorts[level], Causality::output, port);
   }
   addOutput("constraint_residual", &constraintResidual_, "m", "max of |Phi| (m) and |Phi_v v| (m/s)", sdk::stateOnly);

@@ -37,6 +37,16 @@ std::vector<std::string> Rus6Component::jointNames(const char* suffix) {
   return names;
 }
 
+std::vector<ValueRef> Rus6Component::declareTaskInput(int level, rus6::Vector6d& task) {
+  const Level& l = kLevels[level];
+  const auto names = taskNames(l.suffix);
+  std::vector<ValueRef> refs;
+  for (int c = 0; c < 6; ++c)
+    refs.push_back(addInput(names[c], &task[c], c < 3 ? l.length : l.angle, "platform task coordinate (Z-Y-Z angles)"));
+  addPort(l.taskPort, Causality::input, refs);
+  return refs;
+}
+
 void Rus6Component::onEnterInitialization(double tolerance, double, double) {
   const rus6::Parameters p = parameters_.resolve(*this);
   // assembly_mode is an Enumeration: setInt64 admits only its items.

@@ -28,9 +28,23 @@ class Rus6Component : public sdk::ComponentBase {
 
   const rus6::Model& model() const { return *model_; }
   const rus6::Branch& branch() const noexcept { return branch_; }
+  // Position, rate and acceleration level of the task and joint variables: the name suffix and the
+  // units of lengths and angles.
+  struct Level {
+    const char* suffix;
+    const char* length;
+    const char* angle;
+    const char* taskPort;
+  };
+  static constexpr Level kLevels[3] = {{"", "m", "rad", "pose"},
+                                       {"_dot", "m/s", "rad/s", "velocity"},
+                                       {"_ddot", "m/s2", "rad/s2", "acceleration"}};
   // The platform inputs or outputs (x, y, z, psi, theta, phi) and their rates, as variable names.
   static std::vector<std::string> taskNames(const char* suffix);
   static std::vector<std::string> jointNames(const char* suffix);
+  // Declares the input port of a level (pose, velocity or acceleration: platform.x ... platform.phi
+  // with the level's suffix) bound to `task`; returns its value references.
+  std::vector<ValueRef> declareTaskInput(int level, rus6::Vector6d& task);
   double tolerance() const noexcept { return tolerance_; }
 
  private:
