@@ -100,7 +100,7 @@ class DaeModel {
   virtual int inputSize() const noexcept = 0;
   // 1 for differential components of y, 0 for algebraic ones (multipliers).
   virtual Eigen::VectorXd differentialIds() const = 0;
-  // Residual at (t, y, y') with inputs u held; returns false (and a message) if it cannot be formed.
+  // Residual at (t, y, y') with inputs u held; a failed Outcome says why if it cannot be formed.
   virtual Outcome residual(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp,
                            const Eigen::VectorXd& u, Eigen::VectorXd& r) const noexcept = 0;
   // y, y' that satisfy all constraints at the joint state (from IK) under inputs u.
@@ -138,6 +138,8 @@ class Mechanism {
   // Kinetic + potential energy of a joint state (J).
   virtual Outcome energy(const JointState& joints, double& value) noexcept = 0;
   // The DAE the plant integrates; owned by the mechanism, valid until the next parameter change.
+  // nullptr when the parameter set in use cannot be integrated (e.g. rus6's `thesis` set, whose
+  // inertias are not physical).
   virtual const DaeModel* dae() noexcept = 0;
 
   // The bodies and their shapes for the parameter set in use (valid until the next parameter change).
