@@ -67,11 +67,6 @@ class ModelParameters {
     return table_.apply(sets_.make(static_cast<std::size_t>(chosenSet_)), given);
   }
 
-  const ParameterTable<P>& table() const noexcept { return table_; }
-  const NamedParameterSets<P>& sets() const noexcept { return sets_; }
-  // The name of the chosen set.
-  std::string chosenSetName() const { return sets_.names().at(static_cast<std::size_t>(chosenSet_)); }
-
  private:
   struct Slot {
     double real = 0.0;
