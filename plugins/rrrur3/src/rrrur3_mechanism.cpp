@@ -29,7 +29,6 @@ Vector6d fixed6(const Eigen::VectorXd& v, const char* what) {
   return v;
 }
 
-
 }  // namespace
 
 // The DAE of rrrur3.md §8.3 with the external load held at the mechanism's fe.* parameters.

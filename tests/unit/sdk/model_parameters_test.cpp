@@ -142,6 +142,10 @@ TEST(ModelParameters, OutOfRangeValuesAndUnknownSetsAreNamed) {
     EXPECT_EQ(std::string(e.what()), "unknown parameter set 'medium' (known: short, long)");
   }
   EXPECT_EQ(table.without({"scale", "mode"}).rows().size(), 2u);
+  EXPECT_THROW(linkSets().make(std::size_t{2}), mechsim::core::InvalidInputError);  // two sets: 0 and 1
+  auto twice = linkTable();
+  EXPECT_THROW(twice.boolean("damped", "again", [](const Link&) { return 0.0; }, [](Link&, double) {}),
+               mechsim::core::InvalidInputError);
 }
 
 }  // namespace
